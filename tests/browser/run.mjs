@@ -152,6 +152,24 @@ async function testBackend(base, backend, figures) {
     await page.waitForTimeout(800);
     const p2 = await status(page);
     check(p1.paused && p2.paused && p2.sim_time === p1.sim_time, `${backend.name}: Pause stops simulated time (${p1.sim_time} → ${p2.sim_time} s)`);
+
+    // "Save plot as PNG" downloads the plot area as the page shows it, with the link inside.
+    const plot = widget(p2, "plot");
+    const [download] = await Promise.all([
+      page.waitForEvent("download", { timeout: 60_000 }),
+      clickWidget(page, "save-png"),
+    ]);
+    const file = path.join(outDir, `${backend.name}-plot.png`);
+    await download.saveAs(file);
+    const bytes = fs.readFileSync(file);
+    const img = PNG.sync.read(bytes);
+    const dpr = await page.evaluate(() => window.devicePixelRatio);
+    const pa = analyseRegion(bytes, [0, 0, img.width, img.height]);
+    const named = download.suggestedFilename() === "rotorlab-spinup-spectrogram.png";
+    const sized = Math.abs(img.width - plot[2] * dpr) <= 2 && Math.abs(img.height - plot[3] * dpr) <= 2;
+    const linked = bytes.includes(Buffer.from("Source\0#lesson=spinup"));
+    check(named && sized && linked && pa.distinct > 20 && pa.dominantFraction < 0.97,
+      `${backend.name}: Save plot as PNG downloads ${download.suggestedFilename()} (${img.width}×${img.height} px for a ${plot[2]}×${plot[3]} plot, ${pa.distinct} colours, link inside: ${linked})`);
     const errors = log.filter(isError);
     check(errors.length === 0, `${backend.name}: no console errors`, log.join("\n"));
   } catch (err) {

@@ -6,6 +6,7 @@
 //! and look at them (tests/tests/snapshots/*.png) before committing.
 
 use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
 use rotorlab_web::lesson::Lesson;
 use rotorlab_web::{AppOptions, RotorLabApp};
 
@@ -39,4 +40,98 @@ fn every_lesson_window_matches_its_snapshot() {
         }
     }
     assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// Opens `lesson`, lets it run and clicks the tab titled `tab`.
+fn lesson_on_tab(lesson: Lesson, tab: &str) -> Harness<'static, RotorLabApp> {
+    let mut h = harness(&format!("lesson={}", lesson.id()));
+    h.run_steps(20);
+    h.get_by_label(tab).click();
+    h.run_steps(10);
+    h
+}
+
+#[test]
+fn the_other_tabs_match_their_snapshots() {
+    let cases = [
+        (Lesson::SpinUp, "Time history", "tab-spinup-time-history"),
+        (Lesson::Modes, "Fan diagram", "tab-modes-fan-diagram"),
+        (
+            Lesson::GroundResonance,
+            "Fan diagram",
+            "tab-ground-resonance-fan-diagram",
+        ),
+    ];
+    let mut failures = Vec::new();
+    for (lesson, tab, name) in cases {
+        let mut h = lesson_on_tab(lesson, tab);
+        assert_eq!(h.state().tab().title(), tab);
+        if let Err(e) = h.try_snapshot(name) {
+            failures.push(format!("{name}: {e}"));
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// Files saved through the app's file saver.
+type Saved = std::sync::Arc<std::sync::Mutex<Vec<(String, Vec<u8>)>>>;
+
+#[test]
+fn save_plot_as_png_writes_the_plot_as_seen() {
+    let saved: Saved = Saved::default();
+    let sink = saved.clone();
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .with_step_dt(1.0 / 60.0)
+        .wgpu()
+        .build_eframe(move |cc| {
+            RotorLabApp::new(
+                cc,
+                AppOptions {
+                    url_fragment: "lesson=spinup".to_owned(),
+                    url_sink: None,
+                    clock_ms: Box::new(|| 0.0),
+                    save_file: Some(Box::new(move |name: &str, bytes: &[u8]| {
+                        sink.lock()
+                            .expect("saver lock")
+                            .push((name.to_owned(), bytes.to_vec()));
+                        Ok(name.to_owned())
+                    })),
+                },
+            )
+        });
+    h.run_steps(20);
+    h.get_by_label("Save plot as PNG").click();
+    h.run_steps(5);
+    let saved = saved.lock().expect("saver lock");
+    assert_eq!(saved.len(), 1, "one file saved: {:?}", h.state().notices());
+    let (name, bytes) = &saved[0];
+    assert_eq!(name, "rotorlab-spinup-spectrogram.png");
+
+    let decoder = png::Decoder::new(std::io::Cursor::new(bytes.as_slice()));
+    let mut reader = decoder.read_info().expect("a PNG header");
+    let info = reader.info();
+    let (w, h_px) = (info.width, info.height);
+    let source = info
+        .uncompressed_latin1_text
+        .iter()
+        .find(|t| t.keyword == "Source")
+        .map(|t| t.text.clone())
+        .expect("the scenario link inside");
+    assert!(source.starts_with("#lesson=spinup"), "{source}");
+    // The plot area fills the width right of the side panel and the lower half of the window.
+    assert!(
+        (300..1280).contains(&w) && (200..800).contains(&h_px),
+        "{w}×{h_px}"
+    );
+    let mut rgba = vec![0; reader.output_buffer_size().expect("buffer size")];
+    reader.next_frame(&mut rgba).expect("pixels");
+    // A drawn spectrogram: many distinct colours, not a blank panel.
+    let mut colours: Vec<[u8; 4]> = rgba
+        .chunks_exact(4)
+        .map(|c| [c[0], c[1], c[2], c[3]])
+        .collect();
+    colours.sort_unstable();
+    colours.dedup();
+    assert!(colours.len() > 50, "{} colours", colours.len());
 }

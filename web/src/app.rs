@@ -9,6 +9,7 @@
 use crate::helicopter_scene::{self, HelicopterScene};
 use crate::lesson::{Lesson, Tab};
 use crate::mode_shape::ModeShape;
+use crate::plot_export::PlotExport;
 use crate::render::OrbitCamera;
 use crate::runner::Speed;
 use crate::session::Session;
@@ -86,6 +87,8 @@ pub struct RotorLabApp {
     pub(crate) sim_cpu_ms: f64,
     pub(crate) widgets: Vec<(String, [f32; 4])>,
     pub(crate) debug_panic: bool,
+    /// The export of the open plot as PNG in progress, if any.
+    pub(crate) plot_export: PlotExport,
 }
 
 impl RotorLabApp {
@@ -144,6 +147,7 @@ impl RotorLabApp {
             sim_cpu_ms: 0.0,
             widgets: Vec::new(),
             debug_panic: url.debug_panic,
+            plot_export: PlotExport::default(),
         };
         app.lesson_views();
         app
@@ -382,6 +386,35 @@ impl RotorLabApp {
         }
     }
 
+    /// Saves the plot PNG once its screenshot has arrived.
+    fn finish_plot_export(&mut self) {
+        let result = match self.plot_export.poll() {
+            None => return,
+            Some(Ok((name, bytes))) => self.save(&name, &bytes),
+            Some(Err(e)) => Err(e),
+        };
+        self.show_saved(result);
+    }
+
+    /// Shows where an export went, or why it failed.
+    pub(crate) fn show_saved(&mut self, result: Result<String, String>) {
+        match result {
+            Ok(place) => self.notices.push(format!("Saved {place}")),
+            Err(e) => {
+                self.last_error = Some(e.clone());
+                self.notices.push(e);
+            }
+        }
+    }
+
+    /// Saves an exported file through the entry point's saver.
+    pub(crate) fn save(&self, name: &str, bytes: &[u8]) -> Result<String, String> {
+        match &self.save_file {
+            Some(save) => save(name, bytes),
+            None => Err("saving files is not available here".to_owned()),
+        }
+    }
+
     fn publish_status(&mut self) {
         let fragment = self.url_state().to_fragment();
         if fragment != self.last_fragment {
@@ -440,6 +473,7 @@ impl eframe::App for RotorLabApp {
             self.spectrogram.update(&ctx, r);
         }
         self.panels(ui);
+        self.finish_plot_export();
         self.frames += 1;
         self.frame_cpu_ms = (self.clock_ms)() - start;
         self.publish_status();

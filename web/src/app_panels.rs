@@ -311,20 +311,8 @@ impl RotorLabApp {
             }
         });
         ui.label("The link in the address bar reproduces this scenario.");
-        match result {
-            Some(Ok(place)) => self.notices.push(format!("Saved {place}")),
-            Some(Err(e)) => {
-                self.last_error = Some(e.clone());
-                self.notices.push(e);
-            }
-            None => {}
-        }
-    }
-
-    fn save(&self, name: &str, bytes: &[u8]) -> Result<String, String> {
-        match &self.save_file {
-            Some(save) => save(name, bytes),
-            None => Err("saving files is not available here".to_owned()),
+        if let Some(result) = result {
+            self.show_saved(result);
         }
     }
 
@@ -332,7 +320,7 @@ impl RotorLabApp {
         let height = (ui.available_height() * 0.48).max(160.0);
         let width = ui.available_width();
         ui.allocate_ui(egui::vec2(width, height), |ui| self.view_3d(ui));
-        ui.horizontal(|ui| {
+        let save_png = ui.horizontal(|ui| {
             for &tab in Tab::ALL.iter() {
                 let r = ui.selectable_label(self.tab == tab, tab.title());
                 if r.clicked() {
@@ -340,10 +328,29 @@ impl RotorLabApp {
                 }
                 self.note_widget(&format!("tab:{}", tab.title()), r.rect);
             }
-        });
+            ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                let busy = self.plot_export.busy();
+                let r = ui
+                    .add_enabled(!busy, egui::Button::new("Save plot as PNG"))
+                    .on_hover_text("Saves the plot below as a PNG image (with this scenario's link inside)");
+                self.note_widget("save-png", r.rect);
+                r.clicked()
+            })
+            .inner
+        })
+        .inner;
         ui.separator();
         let rect = ui.available_rect_before_wrap();
         self.note_widget("plot", rect);
+        if save_png {
+            let name = format!(
+                "rotorlab-{}-{}.png",
+                self.session.lesson.id(),
+                self.tab.slug()
+            );
+            let source = format!("#{}", self.url_state().to_fragment());
+            self.plot_export.request(ui.ctx(), name, rect, source);
+        }
         let Ok(runner) = self.session.runner() else {
             let msg = self.session.runner().err().unwrap_or_default().to_owned();
             ui.colored_label(BAD, format!("This scenario cannot run: {msg}"));

@@ -36,6 +36,17 @@ impl Tab {
             Tab::Stability => "Stability",
         }
     }
+
+    /// A short name for file names and links.
+    pub fn slug(self) -> &'static str {
+        match self {
+            Tab::TimeHistory => "time-history",
+            Tab::Spectrogram => "spectrogram",
+            Tab::RootLocus => "root-locus",
+            Tab::Campbell => "fan-diagram",
+            Tab::Stability => "stability",
+        }
+    }
 }
 
 /// A lesson.

@@ -10,6 +10,7 @@ mod history;
 pub mod lesson;
 mod mode_shape;
 mod params;
+mod plot_export;
 pub mod render;
 mod runner;
 mod session;

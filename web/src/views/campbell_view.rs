@@ -2,7 +2,7 @@
 //! (blade coordinates) and in the fixed frame (multi-blade coordinates), with the k/rev lines.
 
 use super::analysis_task::{AnalysisKind, SlicedAnalysis};
-use egui_plot::{Legend, Line, MarkerShape, Plot, Points};
+use egui_plot::{Legend, Line, MarkerShape, Plot, PlotPoint, Points, Text};
 use rotorlab::analysis::LocusPoint;
 use rotorlab::scenario::Scenario;
 
@@ -64,29 +64,47 @@ impl CampbellView {
             None => &[],
         };
         let (from, to) = (self.from.min(self.to), self.from.max(self.to));
+        let mut series: std::collections::BTreeMap<String, Vec<[f64; 2]>> = Default::default();
+        for p in points {
+            for m in p.modes.iter().filter(|m| m.im > 0.0) {
+                series
+                    .entry(m.label.clone())
+                    .or_default()
+                    .push([p.omega, m.im]);
+            }
+        }
+        let f_top = frequency_top(&series, blades, to);
         Plot::new("campbell")
-            .legend(Legend::default())
+            .legend(
+                Legend::default()
+                    .text_style(egui::TextStyle::Small)
+                    .background_alpha(0.8),
+            )
             .x_axis_label("rotor speed Ω (rad/s)")
             .y_axis_label("frequency (rad/s)")
             .include_y(0.0)
+            .include_y(f_top)
+            .include_x(from)
+            .include_x(to)
             .show(ui, |plot_ui| {
+                // The k/rev lines, clipped to the frequencies shown and labelled at their end
+                // (unnamed, so the legend lists only the modes).
                 for k in 1..=blades + 1 {
                     let k = k as f64;
+                    if k * from >= f_top {
+                        continue;
+                    }
+                    let end = to.min(f_top / k);
                     plot_ui.line(
-                        Line::new(format!("{k}/rev"), vec![[from, k * from], [to, k * to]])
+                        Line::new("", vec![[from, k * from], [end, k * end]])
                             .color(egui::Color32::from_gray(110))
                             .style(egui_plot::LineStyle::dashed_dense()),
                     );
-                }
-                let mut series: std::collections::BTreeMap<String, Vec<[f64; 2]>> =
-                    Default::default();
-                for p in points {
-                    for m in p.modes.iter().filter(|m| m.im > 0.0) {
-                        series
-                            .entry(m.label.clone())
-                            .or_default()
-                            .push([p.omega, m.im]);
-                    }
+                    plot_ui.text(
+                        Text::new("", PlotPoint::new(end, k * end), format!("{k}/rev"))
+                            .color(egui::Color32::from_gray(150))
+                            .anchor(egui::Align2::RIGHT_BOTTOM),
+                    );
                 }
                 for (name, pts) in series {
                     plot_ui.points(
@@ -96,5 +114,24 @@ impl CampbellView {
                     );
                 }
             });
+    }
+}
+
+/// Top of the frequency axis, rad/s: 15 % above the highest modal frequency of the sweep, or
+/// the highest k/rev line at the top speed before any result is in.
+fn frequency_top(
+    series: &std::collections::BTreeMap<String, Vec<[f64; 2]>>,
+    blades: usize,
+    to: f64,
+) -> f64 {
+    let highest = series
+        .values()
+        .flatten()
+        .map(|p| p[1])
+        .fold(0.0_f64, f64::max);
+    if highest > 0.0 {
+        1.15 * highest
+    } else {
+        (blades + 1) as f64 * to
     }
 }

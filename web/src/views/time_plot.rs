@@ -35,7 +35,7 @@ impl TimePlot {
             let mut remove = None;
             for (i, c) in channels.iter().enumerate() {
                 if ui
-                    .small_button(format!("{c} ✕"))
+                    .small_button(format!("{c} ×"))
                     .on_hover_text("Remove from the plot")
                     .clicked()
                 {
