@@ -4,9 +4,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 profile=${1:-release}
 scripts/ensure_tools.sh web
-flag=--release
+# release: the workspace's `wasm-release` profile (fat LTO, stripped; see Cargo.toml).
+flag="--profile wasm-release"
 [ "$profile" = "dev" ] && flag=--dev
-# wasm-opt is disabled in web/Cargo.toml ([package.metadata.wasm-pack.profile.release]), so
+# wasm-opt is disabled in web/Cargo.toml ([package.metadata.wasm-pack.profile.custom]), so
 # wasm-pack neither downloads binaryen nor picks up Debian's broken one.
 wasm-pack build web $flag --target web --no-typescript --no-pack --out-dir ../www/pkg --out-name rotorlab_web
 ls -l www/pkg/rotorlab_web_bg.wasm >&2
