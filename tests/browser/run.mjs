@@ -360,14 +360,18 @@ async function testLessons(base, figures) {
         await page.close();
       }
     }
-    // As fast as possible: the real-time factor the page reaches on this machine.
-    {
-      const { page } = await openLesson(context, base, "lesson=spinup&speed=max");
-      await page.waitForTimeout(3000);
+    // At 10× and as fast as possible: the real-time factor the page reaches on this machine
+    // (a run long enough not to finish while it is measured).
+    for (const [speed, label] of [["10", "10x"], ["max", "max"]]) {
+      const { page } = await openLesson(context, base, `lesson=spinup&speed=${speed}&run.duration=600`);
+      await page.waitForTimeout(2000);
       const a = await status(page); const t0 = Date.now();
       await page.waitForTimeout(4000);
       const b = await status(page);
-      figures["spinup: real-time factor at max (SwiftShader frame rate)"] = +((b.sim_time - a.sim_time) / ((Date.now() - t0) / 1000)).toFixed(1);
+      const wall = (Date.now() - t0) / 1000;
+      figures[`spinup: real-time factor at ${label} (SwiftShader frame rate)`] = +((b.sim_time - a.sim_time) / wall).toFixed(1);
+      figures[`spinup: frames per second at ${label} (SwiftShader)`] = +((b.frames - a.frames) / wall).toFixed(1);
+      check(!b.paused && !b.last_error, `spinup at ${label}: still running after ${b.sim_time.toFixed(1)} s`, b.last_error || "");
       await page.close();
     }
   } catch (err) {

@@ -42,10 +42,10 @@ fn every_lesson_window_matches_its_snapshot() {
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
-/// Opens `lesson`, lets it run and clicks the tab titled `tab`.
-fn lesson_on_tab(lesson: Lesson, tab: &str) -> Harness<'static, RotorLabApp> {
-    let mut h = harness(&format!("lesson={}", lesson.id()));
-    h.run_steps(20);
+/// Opens the link `fragment`, lets it run `steps` frames and clicks the tab titled `tab`.
+fn link_on_tab(fragment: &str, steps: usize, tab: &str) -> Harness<'static, RotorLabApp> {
+    let mut h = harness(fragment);
+    h.run_steps(steps);
     h.get_by_label(tab).click();
     h.run_steps(10);
     h
@@ -54,17 +54,30 @@ fn lesson_on_tab(lesson: Lesson, tab: &str) -> Harness<'static, RotorLabApp> {
 #[test]
 fn the_other_tabs_match_their_snapshots() {
     let cases = [
-        (Lesson::SpinUp, "Time history", "tab-spinup-time-history"),
-        (Lesson::Modes, "Fan diagram", "tab-modes-fan-diagram"),
         (
-            Lesson::GroundResonance,
+            "lesson=spinup",
+            20,
+            "Time history",
+            "tab-spinup-time-history",
+        ),
+        ("lesson=modes", 20, "Fan diagram", "tab-modes-fan-diagram"),
+        (
+            "lesson=ground-resonance",
+            20,
             "Fan diagram",
             "tab-ground-resonance-fan-diagram",
         ),
+        // 60 frames at 10×: 10 s of spin-up, so the spectrogram has columns and lines.
+        (
+            "lesson=spinup&speed=10",
+            60,
+            "Spectrogram",
+            "tab-spinup-spectrogram-10s",
+        ),
     ];
     let mut failures = Vec::new();
-    for (lesson, tab, name) in cases {
-        let mut h = lesson_on_tab(lesson, tab);
+    for (fragment, steps, tab, name) in cases {
+        let mut h = link_on_tab(fragment, steps, tab);
         assert_eq!(h.state().tab().title(), tab);
         if let Err(e) = h.try_snapshot(name) {
             failures.push(format!("{name}: {e}"));

@@ -17,9 +17,19 @@ use crate::status::{self, PageStatus};
 use crate::url_state::UrlState;
 use crate::views::{CampbellView, ModesView, Selection, SpectrogramView, StabilityView, TimePlot};
 
-/// CPU budget for simulation steps per frame, ms (the rest of a 16.7 ms frame is for the UI
-/// and drawing).
+/// CPU budget for simulation steps per frame at 60 fps, ms (the rest of a 16.7 ms frame is for
+/// the UI and drawing).
 pub(crate) const SIM_BUDGET_MS: f64 = 8.0;
+/// When frames come slower (software rendering), the simulation may use this fraction of the
+/// frame interval, up to [`SIM_BUDGET_MAX_MS`].
+const SIM_BUDGET_FRACTION: f64 = 0.4;
+/// Largest CPU budget for simulation steps in one frame, ms.
+const SIM_BUDGET_MAX_MS: f64 = 40.0;
+
+/// CPU budget for simulation steps in a frame that came `frame_dt` seconds after the last, ms.
+pub(crate) fn sim_budget_ms(frame_dt: f64) -> f64 {
+    (SIM_BUDGET_FRACTION * frame_dt * 1000.0).clamp(SIM_BUDGET_MS, SIM_BUDGET_MAX_MS)
+}
 /// CPU budget for analysis slices per frame, ms.
 pub(crate) const ANALYSIS_BUDGET_MS: f64 = 6.0;
 
@@ -298,7 +308,7 @@ impl RotorLabApp {
         let Some(runner) = self.session.runner_mut() else {
             return;
         };
-        let report = runner.advance(dt, speed, SIM_BUDGET_MS, clock.as_ref());
+        let report = runner.advance(dt, speed, sim_budget_ms(dt), clock.as_ref());
         self.sim_cpu_ms = clock() - start;
         if runner.stopped().is_some() || runner.finished() {
             self.paused = true;
@@ -307,7 +317,8 @@ impl RotorLabApp {
             }
         }
         if dt > 0.0 {
-            let rtf = report.sim_seconds / dt.min(crate::runner::MAX_FRAME_DT);
+            // Against the real time that passed (a frame slower than the cap shows as < 1×).
+            let rtf = report.sim_seconds / dt;
             self.real_time_factor += 0.1 * (rtf - self.real_time_factor);
         }
     }

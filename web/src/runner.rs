@@ -17,17 +17,21 @@ pub enum Speed {
     AsFastAsPossible,
 }
 
-/// Longest real time one frame may advance the simulation by, s (PhET caps dt the same way, so
-/// that a stalled tab does not leap ahead).
-pub const MAX_FRAME_DT: f64 = 0.05;
+/// Longest real time one frame may advance the simulation by, s: simulated time keeps up with
+/// real time down to 4 frames per second (software rendering draws the page at 5–7), while a
+/// stalled or hidden tab does not leap ahead when it comes back (PhET caps dt the same way).
+pub const MAX_FRAME_DT: f64 = 0.25;
 /// Samples of history kept for the plots (at [`HISTORY_RATE`] this is 60 s).
 const HISTORY_ROWS: usize = 12_000;
 /// History sample rate, Hz.
 const HISTORY_RATE: f64 = 200.0;
 /// Columns the live spectrogram keeps.
 const SPECTROGRAM_COLUMNS: usize = 1200;
-/// Live spectrogram window length, samples.
-const SPECTROGRAM_LENGTH: usize = 1024;
+/// Live spectrogram window length, samples at [`HISTORY_RATE`] (1.28 s: a 0.78 Hz bin). The
+/// spectrogram takes the history's samples, so the channels are evaluated once per history row
+/// rather than every step; its Nyquist frequency (100 Hz) is above the 60 Hz the view shows, and
+/// the lessons' signals have nothing above 100 Hz within 140 dB of their peak to alias.
+const SPECTROGRAM_LENGTH: usize = 256;
 /// Live spectrogram hop, s of simulated time.
 const SPECTROGRAM_HOP_S: f64 = 0.04;
 
@@ -96,13 +100,14 @@ impl SimRunner {
         let channel = self
             .channel_index(name)
             .ok_or_else(|| format!("no channel named \"{name}\""))?;
-        let fs = 1.0 / self.sim.dt();
+        let fs = 1.0 / (self.sim.dt() * self.record_stride as f64);
         let hop = (SPECTROGRAM_HOP_S * fs).round().max(1.0) as usize;
         let config = StftConfig::new(Window::Hann, SPECTROGRAM_LENGTH, fs)
             .with_hop(hop)
             .with_scaling(Scaling::Magnitude);
-        let stream = StreamingSpectrogram::new(config, SPECTROGRAM_COLUMNS, self.sim.time())
-            .map_err(|e| e.to_string())?;
+        let stream =
+            StreamingSpectrogram::new(config, SPECTROGRAM_COLUMNS, self.next_record_time())
+                .map_err(|e| e.to_string())?;
         self.spectrogram = Some(LiveSpectrogram {
             channel,
             stream,
@@ -170,20 +175,16 @@ impl SimRunner {
         if self.sim.time() >= self.duration - 0.5 * self.sim.dt() {
             self.finished = true;
         }
-        let need_sample =
-            self.spectrogram.is_some() || { self.steps_since_record + 1 >= self.record_stride };
-        if need_sample {
-            self.sim.sample(&mut self.sample);
-        }
-        if let Some(live) = self.spectrogram.as_mut()
-            && let Ok(true) = live.stream.push_sample(self.sample[live.channel])
-        {
-            live.revision += 1;
-        }
         self.steps_since_record += 1;
         if self.steps_since_record >= self.record_stride {
             self.steps_since_record = 0;
+            self.sim.sample(&mut self.sample);
             self.history.push(&self.sample);
+            if let Some(live) = self.spectrogram.as_mut()
+                && let Ok(true) = live.stream.push_sample(self.sample[live.channel])
+            {
+                live.revision += 1;
+            }
         }
         true
     }
@@ -226,10 +227,16 @@ impl SimRunner {
         self.sim.sample(&mut self.sample);
         self.history.clear();
         self.history.push(&self.sample);
+        let first = self.next_record_time();
         if let Some(live) = self.spectrogram.as_mut() {
-            let _ = live.stream.reset(0.0);
+            let _ = live.stream.reset(first);
             live.revision += 1;
         }
+    }
+
+    /// Simulated time of the next history row (and spectrogram sample), s.
+    fn next_record_time(&self) -> f64 {
+        self.sim.time() + (self.record_stride - self.steps_since_record) as f64 * self.sim.dt()
     }
 
     /// Simulated time, s.
@@ -272,7 +279,7 @@ impl SimRunner {
         self.sim.channel_names().iter().position(|n| n == name)
     }
 
-    /// The latest sample of every channel.
+    /// The latest recorded sample of every channel (the newest history row).
     pub fn sample(&self) -> &[f64] {
         &self.sample
     }
@@ -305,5 +312,74 @@ impl SimRunner {
             }
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::cell::Cell;
+
+    fn runner() -> SimRunner {
+        let scenario = Scenario::preset("seed-spinup").expect("preset");
+        SimRunner::new(&scenario).expect("runner")
+    }
+
+    #[test]
+    fn a_slow_frame_advances_its_real_time_up_to_the_cap() {
+        let mut r = runner();
+        let dt = r.simulation_mut().dt();
+        let frozen = || 0.0;
+        assert_eq!(dt, 1e-3);
+        // A 0.2 s frame (5 fps) at 1×: 0.2 s of simulated time (half a step is left owed).
+        let a = r.advance(0.2005, Speed::Factor(1.0), 8.0, &frozen);
+        assert_eq!(a.steps, 200);
+        assert!(!a.budget_limited);
+        // A 3 s stall at 2× advances only the capped frame time.
+        let b = r.advance(3.0, Speed::Factor(2.0), 8.0, &frozen);
+        assert_eq!(b.steps, 500);
+        assert!((r.time() - (a.sim_seconds + b.sim_seconds)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_cpu_budget_bounds_a_frame_and_drops_what_it_could_not_do() {
+        let mut r = runner();
+        // A clock that moves 1 ms per reading: the budget of 4 ms ends the frame early.
+        let now = Cell::new(0.0);
+        let clock = || {
+            now.set(now.get() + 1.0);
+            now.get()
+        };
+        let a = r.advance(MAX_FRAME_DT, Speed::Factor(10.0), 4.0, &clock);
+        assert!(a.budget_limited && a.steps > 0 && a.steps < 2500, "{a:?}");
+        // The shortfall is not carried into the next frame.
+        let frozen = || 0.0;
+        let b = r.advance(0.0105, Speed::Factor(1.0), 4.0, &frozen);
+        assert_eq!(b.steps, 10);
+        // As fast as possible stops at the budget too.
+        let c = r.advance(0.01, Speed::AsFastAsPossible, 4.0, &clock);
+        assert!(c.budget_limited && c.steps >= 16, "{c:?}");
+    }
+
+    #[test]
+    fn the_live_spectrogram_takes_the_history_rate_and_dates_its_columns() {
+        let mut r = runner();
+        r.set_spectrogram_channel("acc_pt_y").expect("channel");
+        let frozen = || 0.0;
+        for _ in 0..8 {
+            r.advance(0.2505, Speed::Factor(1.0), 1e9, &frozen);
+        }
+        assert!((r.time() - 2.0).abs() < 1e-9, "{}", r.time());
+        let live = r.spectrogram().expect("live");
+        let config = live.stream.stft().config();
+        assert_eq!(config.sample_rate, HISTORY_RATE);
+        // Samples at 5 ms, 10 ms, …, 2 s: 400 of them; a column each 8 once 256 are in.
+        assert_eq!(live.stream.total_columns(), (400 - 256) / 8 + 1);
+        // The newest column covers the last 256 samples (0.725 s … 2 s) and is dated at the peak
+        // of its periodic Hann window, sample N/2 of them.
+        let (t, _) = live.stream.latest().expect("a column");
+        let first = 2.0 - (SPECTROGRAM_LENGTH - 1) as f64 / HISTORY_RATE;
+        let peak = first + (SPECTROGRAM_LENGTH / 2) as f64 / HISTORY_RATE;
+        assert!((t - peak).abs() < 1e-9, "{t} vs {peak}");
     }
 }

@@ -127,9 +127,18 @@ impl SpectrogramView {
             .and_then(|l| runner.channel_units().get(l.channel))
             .copied()
             .unwrap_or("");
+        let window = runner.spectrogram().map_or(String::new(), |l| {
+            let c = l.stream.stft().config();
+            format!(
+                "Hann {:.2} s ({} samples at {:.0} Hz)",
+                c.length as f64 / c.sample_rate,
+                c.length,
+                c.sample_rate
+            )
+        });
         ui.horizontal(|ui| {
             ui.label(format!(
-                "Spectrogram of {channel} ({unit}), Hann 1024, colour: dB below the peak (range {DB_RANGE} dB)"
+                "Spectrogram of {channel} ({unit}), {window}, colour: dB below the peak (range {DB_RANGE} dB)"
             ));
             ui.separator();
             ui.label(format!("1/rev amplitude now {:.3e} {unit}", self.one_per_rev));
