@@ -1,6 +1,6 @@
 //! Native frame-time figures of the app, per lesson: the CPU time of one frame (simulation under
 //! its budget, analysis slices, UI layout; no GPU drawing) at 60 frames per second of simulated
-//! wall time, with the real-time factor reached at 1× and at "as fast as possible".
+//! wall time, with the real-time factor reached at 1×, 10× and "as fast as possible".
 //! The runs are lengthened (`run.duration`) so that the measurement never reaches their end.
 //! Run: `cargo bench -p rotorlab-tests --bench app_frame`.
 
@@ -47,7 +47,7 @@ fn measure(lesson: Lesson, speed: &str) -> (f64, f64, f64) {
 fn main() {
     println!("lesson                     speed  frame CPU median   p95     real-time factor");
     for lesson in Lesson::ALL {
-        for speed in ["1", "max"] {
+        for speed in ["1", "10", "max"] {
             let (median, p95, rtf) = measure(lesson, speed);
             println!(
                 "{:<26} {:<5} {:>10.2} ms {:>8.2} ms {:>10.1}×",

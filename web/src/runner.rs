@@ -43,6 +43,15 @@ pub struct LiveSpectrogram {
     pub stream: StreamingSpectrogram,
     /// Bumped whenever a column is added (the view re-uploads its texture when it changes).
     pub revision: u64,
+    /// Different for every stream and after every reset (the view's cached columns belong to
+    /// one epoch).
+    pub epoch: u64,
+}
+
+/// A fresh [`LiveSpectrogram::epoch`].
+fn next_epoch() -> u64 {
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+    NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
 /// What one call of [`SimRunner::advance`] did.
@@ -112,6 +121,7 @@ impl SimRunner {
             channel,
             stream,
             revision: 0,
+            epoch: next_epoch(),
         });
         Ok(())
     }
@@ -231,6 +241,7 @@ impl SimRunner {
         if let Some(live) = self.spectrogram.as_mut() {
             let _ = live.stream.reset(first);
             live.revision += 1;
+            live.epoch = next_epoch();
         }
     }
 

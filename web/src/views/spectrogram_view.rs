@@ -23,6 +23,97 @@ pub struct SpectrogramView {
     /// Largest 1/rev amplitude seen in this run.
     pub one_per_rev_max: f64,
     peak_db: f64,
+    /// The held columns in dB, converted once each.
+    levels: ColumnLevels,
+    palette: Palette,
+}
+
+/// The spectrogram's held columns in dB (oldest first), each converted from magnitude once,
+/// when it arrives: a frame that brings one new column converts one column, not all 1200.
+#[derive(Default)]
+struct ColumnLevels {
+    /// Bins per column.
+    bins: usize,
+    /// `len × bins` levels, dB, column after column.
+    db: Vec<f32>,
+    /// Columns held.
+    len: usize,
+    /// The stream's column count when last read.
+    seen_total: u64,
+    /// Largest level converted since the last reset, dB.
+    peak_db: f32,
+    /// The stream's epoch when last read (a new stream or a reset changes it).
+    epoch: u64,
+}
+
+impl ColumnLevels {
+    /// Brings the levels up to date with `stream` of `epoch`, keeping the lowest `bins` bins.
+    fn update(&mut self, stream: &rotorlab::signal::StreamingSpectrogram, epoch: u64, bins: usize) {
+        let total = stream.total_columns();
+        let held = stream.len();
+        let fresh = total.saturating_sub(self.seen_total) as usize;
+        let continued = epoch == self.epoch
+            && total >= self.seen_total
+            && fresh < held
+            && self.len + fresh >= held;
+        if bins != self.bins || !continued {
+            // A reset, a new stream or more new columns than are held: convert them all.
+            self.bins = bins;
+            self.len = 0;
+            self.db.clear();
+            self.peak_db = -600.0;
+            self.append(stream, 0..held);
+        } else {
+            // Drop the oldest columns the ring buffer overwrote, then add the new ones.
+            let dropped = self.len + fresh - held;
+            self.db.drain(..dropped * bins);
+            self.len -= dropped;
+            self.append(stream, held - fresh..held);
+        }
+        self.seen_total = total;
+        self.epoch = epoch;
+    }
+
+    fn append(
+        &mut self,
+        stream: &rotorlab::signal::StreamingSpectrogram,
+        range: std::ops::Range<usize>,
+    ) {
+        for j in range {
+            if let Some(c) = stream.column(j) {
+                for v in &c[..self.bins] {
+                    let db = (20.0 * v.max(1e-30).log10()) as f32;
+                    self.peak_db = self.peak_db.max(db);
+                    self.db.push(db);
+                }
+                self.len += 1;
+            }
+        }
+    }
+
+    /// Column `j` (0 the oldest) in dB.
+    fn column(&self, j: usize) -> &[f32] {
+        self.db
+            .get(j * self.bins..(j + 1) * self.bins)
+            .unwrap_or(&[])
+    }
+}
+
+/// Viridis sampled at 256 levels, so a texel costs a table look-up.
+struct Palette([egui::Color32; 256]);
+
+impl Default for Palette {
+    fn default() -> Self {
+        Self(std::array::from_fn(|i| viridis(i as f64 / 255.0)))
+    }
+}
+
+impl Palette {
+    /// The colour of `t` in [0, 1] (clamped; NaN is the bottom colour).
+    fn color(&self, t: f32) -> egui::Color32 {
+        let i = (t * 255.0).round();
+        self.0[if i >= 0.0 { (i as usize).min(255) } else { 0 }]
+    }
 }
 
 impl SpectrogramView {
@@ -40,6 +131,8 @@ impl SpectrogramView {
             one_per_rev: 0.0,
             one_per_rev_max: 0.0,
             peak_db: -200.0,
+            levels: ColumnLevels::default(),
+            palette: Palette::default(),
         }
     }
 
@@ -49,6 +142,7 @@ impl SpectrogramView {
         self.one_per_rev = 0.0;
         self.one_per_rev_max = 0.0;
         self.peak_db = -200.0;
+        self.levels = ColumnLevels::default();
     }
 
     /// Re-reads the runner's spectrogram when it has new columns (call once per frame, shown or not).
@@ -68,25 +162,17 @@ impl SpectrogramView {
             self.extent = None;
             return;
         }
+        self.levels.update(stream, live.epoch, bins);
         // Peak in dB over what is shown, for the colour scale (never shrinks within a run).
-        let mut peak = self.peak_db;
-        for j in 0..cols {
-            if let Some(c) = stream.column(j) {
-                for v in &c[..bins] {
-                    peak = peak.max(20.0 * v.max(1e-30).log10());
-                }
-            }
-        }
-        self.peak_db = peak;
+        self.peak_db = self.peak_db.max(f64::from(self.levels.peak_db));
+        let peak = self.peak_db as f32;
         let mut image = egui::ColorImage::filled([cols, bins], egui::Color32::BLACK);
         for j in 0..cols {
-            if let Some(c) = stream.column(j) {
-                for (k, v) in c[..bins].iter().enumerate() {
-                    let db = 20.0 * v.max(1e-30).log10();
-                    let t = 1.0 - (peak - db) / DB_RANGE;
-                    // Row 0 is the top of the image: the highest frequency.
-                    image.pixels[(bins - 1 - k) * cols + j] = viridis(t);
-                }
+            let column = self.levels.column(j);
+            for (k, &db) in column.iter().enumerate() {
+                let t = 1.0 - (peak - db) / DB_RANGE as f32;
+                // Row 0 is the top of the image: the highest frequency.
+                image.pixels[(bins - 1 - k) * cols + j] = self.palette.color(t);
             }
         }
         let options = egui::TextureOptions::NEAREST;
@@ -175,5 +261,68 @@ impl SpectrogramView {
                     }
                 }
             });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rotorlab::signal::{Scaling, StftConfig, StreamingSpectrogram, Window};
+
+    /// Every held column converted afresh: what the cache must equal.
+    fn all_levels(stream: &StreamingSpectrogram, bins: usize) -> Vec<f32> {
+        (0..stream.len())
+            .flat_map(|j| {
+                let c = stream.column(j).expect("held column");
+                c[..bins]
+                    .iter()
+                    .map(|v| (20.0 * v.max(1e-30).log10()) as f32)
+                    .collect::<Vec<_>>()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn cached_levels_follow_the_ring_buffer_and_resets() {
+        let config = StftConfig::new(Window::Hann, 32, 100.0)
+            .with_hop(4)
+            .with_scaling(Scaling::Magnitude);
+        let mut stream = StreamingSpectrogram::new(config, 6, 0.0).expect("stream");
+        let mut levels = ColumnLevels::default();
+        let bins = 10;
+        let signal = |n: usize| (0.3 * n as f64).sin() * (1.0 + 0.01 * n as f64);
+        let mut n = 0;
+        let epoch = 7;
+        // Batches bringing 0 to 9 new columns: growing, then wrapping the 6-column ring.
+        for batch in [0, 4, 12, 20, 4, 8, 36, 4, 4, 28, 0] {
+            for _ in 0..batch {
+                stream.push_sample(signal(n)).expect("finite");
+                n += 1;
+            }
+            levels.update(&stream, epoch, bins);
+            assert_eq!(levels.len, stream.len());
+            assert_eq!(levels.db, all_levels(&stream, bins), "after sample {n}");
+        }
+        let peak = all_levels(&stream, bins)
+            .into_iter()
+            .fold(f32::MIN, f32::max);
+        assert!(levels.peak_db >= peak);
+        // A reset stream (a new epoch) is read afresh, even with as many columns as before.
+        stream.reset(0.0).expect("reset");
+        for i in 0..n {
+            stream.push_sample(2.0 * signal(i + 5)).expect("finite");
+        }
+        levels.update(&stream, epoch + 1, bins);
+        assert_eq!(levels.db, all_levels(&stream, bins));
+    }
+
+    #[test]
+    fn palette_ends_match_viridis() {
+        let p = Palette::default();
+        assert_eq!(p.color(0.0), viridis(0.0));
+        assert_eq!(p.color(1.0), viridis(1.0));
+        assert_eq!(p.color(-2.0), viridis(0.0));
+        assert_eq!(p.color(7.0), viridis(1.0));
+        assert_eq!(p.color(f32::NAN), viridis(0.0));
     }
 }
