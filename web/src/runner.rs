@@ -18,9 +18,9 @@ pub enum Speed {
 }
 
 /// Longest real time one frame may advance the simulation by, s: simulated time keeps up with
-/// real time down to 4 frames per second (software rendering draws the page at 5–7), while a
+/// real time down to 2 frames per second (software rendering draws the page at 3.5–7), while a
 /// stalled or hidden tab does not leap ahead when it comes back (PhET caps dt the same way).
-pub const MAX_FRAME_DT: f64 = 0.25;
+pub const MAX_FRAME_DT: f64 = 0.5;
 /// Samples of history kept for the plots (at [`HISTORY_RATE`] this is 60 s).
 const HISTORY_ROWS: usize = 12_000;
 /// History sample rate, Hz.
@@ -346,9 +346,9 @@ mod tests {
         let a = r.advance(0.2005, Speed::Factor(1.0), 8.0, &frozen);
         assert_eq!(a.steps, 200);
         assert!(!a.budget_limited);
-        // A 3 s stall at 2× advances only the capped frame time.
+        // A 3 s stall at 2× advances only the capped frame time, 2 × 0.5 s.
         let b = r.advance(3.0, Speed::Factor(2.0), 8.0, &frozen);
-        assert_eq!(b.steps, 500);
+        assert_eq!(b.steps, 1000);
         assert!((r.time() - (a.sim_seconds + b.sim_seconds)).abs() < 1e-12);
     }
 
@@ -362,7 +362,7 @@ mod tests {
             now.get()
         };
         let a = r.advance(MAX_FRAME_DT, Speed::Factor(10.0), 4.0, &clock);
-        assert!(a.budget_limited && a.steps > 0 && a.steps < 2500, "{a:?}");
+        assert!(a.budget_limited && a.steps > 0 && a.steps < 5000, "{a:?}");
         // The shortfall is not carried into the next frame.
         let frozen = || 0.0;
         let b = r.advance(0.0105, Speed::Factor(1.0), 4.0, &frozen);
@@ -376,9 +376,8 @@ mod tests {
     fn the_live_spectrogram_takes_the_history_rate_and_dates_its_columns() {
         let mut r = runner();
         r.set_spectrogram_channel("acc_pt_y").expect("channel");
-        let frozen = || 0.0;
-        for _ in 0..8 {
-            r.advance(0.2505, Speed::Factor(1.0), 1e9, &frozen);
+        for _ in 0..2000 {
+            assert!(r.step_once());
         }
         assert!((r.time() - 2.0).abs() < 1e-9, "{}", r.time());
         let live = r.spectrogram().expect("live");
