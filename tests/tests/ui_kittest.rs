@@ -5,7 +5,7 @@
 //! acts, a link reproduces the scenario, and a bad link falls back with a notice.
 
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable as _;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use rotorlab_web::lesson::Lesson;
 use rotorlab_web::{AppOptions, RotorLabApp};
 
@@ -60,6 +60,65 @@ fn pause_play_step_and_reset_drive_simulated_time() {
     h.get_by_label("Reset").click();
     h.run_steps(1);
     assert!(h.state().sim_time() < 0.05, "reset returns to t = 0");
+}
+
+/// Presses Tab until the widget labelled `label` has the keyboard focus.
+fn tab_to(h: &mut Harness<'static, RotorLabApp>, label: &str) {
+    for _ in 0..60 {
+        if h.get_by_label(label).accesskit_node().is_focused() {
+            return;
+        }
+        h.key_press(egui::Key::Tab);
+        h.run_steps(1);
+    }
+    panic!("Tab never reached \"{label}\"");
+}
+
+#[test]
+fn the_top_bar_works_from_the_keyboard_alone() {
+    let mut h = harness("");
+    h.run_steps(3);
+    tab_to(&mut h, "Pause");
+    h.key_press(egui::Key::Enter);
+    h.run_steps(2);
+    assert!(
+        h.state().paused(),
+        "Enter on the focused Pause button pauses"
+    );
+    // Space presses the focused button once (it does not also toggle pause through the
+    // shortcut, which would undo it).
+    h.key_press(egui::Key::Space);
+    h.run_steps(2);
+    assert!(
+        !h.state().paused(),
+        "Space on the focused Play button plays"
+    );
+    tab_to(&mut h, "Step");
+    let t = h.state().sim_time();
+    h.key_press(egui::Key::Enter);
+    h.run_steps(2);
+    assert!(
+        h.state().paused() && h.state().sim_time() > t,
+        "Enter on Step steps"
+    );
+    // The `r` and `.` shortcuts still work while a button has the focus.
+    h.key_press(egui::Key::R);
+    h.run_steps(1);
+    assert_eq!(
+        h.state().sim_time(),
+        0.0,
+        "r resets while Step has the focus"
+    );
+    h.key_press(egui::Key::Period);
+    h.run_steps(1);
+    assert!(
+        h.state().sim_time() > 0.0,
+        ". steps while Step has the focus"
+    );
+    tab_to(&mut h, "Reset");
+    h.key_press(egui::Key::Enter);
+    h.run_steps(1);
+    assert_eq!(h.state().sim_time(), 0.0, "Enter on Reset resets");
 }
 
 #[test]
@@ -123,6 +182,25 @@ fn out_of_range_typed_entry_is_refused_with_a_reason() {
         "{err}"
     );
     h.get_by_label_contains("outside the allowed range");
+}
+
+#[test]
+fn shortcut_keys_typed_into_an_entry_stay_in_the_entry() {
+    let mut h = harness("");
+    h.run_steps(20);
+    let (role, label) = (egui::accesskit::Role::TextInput, "Rotor speed Ω (rad/s)");
+    h.get_by_role_and_label(role, label).focus();
+    h.run_steps(1);
+    let t = h.state().sim_time();
+    for key in [egui::Key::Space, egui::Key::Period, egui::Key::R] {
+        h.key_press(key);
+        h.run_steps(1);
+    }
+    assert!(
+        !h.state().paused(),
+        "space or '.' in an entry does not pause"
+    );
+    assert!(h.state().sim_time() > t, "'r' in an entry does not reset");
 }
 
 #[test]

@@ -369,9 +369,13 @@ impl RotorLabApp {
     }
 
     fn keyboard(&mut self, ctx: &egui::Context) {
-        if ctx.egui_wants_keyboard_input() {
+        // Typing goes to the field being edited.
+        if ctx.text_edit_focused() {
             return;
         }
+        // A widget with the focus (reached with Tab, or clicked) takes Space itself, as a
+        // pressed button; `.` and `r` still work there.
+        let widget_focused = ctx.memory(|m| m.focused().is_some());
         let (space, step, reset) = ctx.input(|i| {
             (
                 i.key_pressed(egui::Key::Space),
@@ -379,7 +383,7 @@ impl RotorLabApp {
                 i.key_pressed(egui::Key::R),
             )
         });
-        if space {
+        if space && !widget_focused {
             self.paused = !self.paused;
         }
         if step {
