@@ -239,8 +239,9 @@ impl SpectrogramView {
             .include_y(F_MAX)
             .show(ui, |plot_ui| {
                 if let (Some(texture), Some((tx, fy))) = (&self.texture, self.extent) {
+                    // Unnamed: the legend lists the order lines only.
                     plot_ui.image(PlotImage::new(
-                        "spectrogram",
+                        "",
                         texture.id(),
                         PlotPoint::new(0.5 * (tx[0] + tx[1]), 0.5 * (fy[0] + fy[1])),
                         egui::vec2((tx[1] - tx[0]) as f32, (fy[1] - fy[0]) as f32),
