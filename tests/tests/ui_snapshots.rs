@@ -11,6 +11,14 @@ use rotorlab_web::lesson::Lesson;
 use rotorlab_web::{AppOptions, RotorLabApp};
 
 fn harness(fragment: &str) -> Harness<'static, RotorLabApp> {
+    harness_saving(fragment, None)
+}
+
+/// The app on the link `fragment` at 1280×800, saving exports through `save_file`.
+fn harness_saving(
+    fragment: &str,
+    save_file: Option<rotorlab_web::FileSaver>,
+) -> Harness<'static, RotorLabApp> {
     let fragment = fragment.to_owned();
     Harness::builder()
         .with_size(egui::vec2(1280.0, 800.0))
@@ -23,7 +31,7 @@ fn harness(fragment: &str) -> Harness<'static, RotorLabApp> {
                     url_fragment: fragment,
                     url_sink: None,
                     clock_ms: Box::new(|| 0.0),
-                    save_file: None,
+                    save_file,
                 },
             )
         })
@@ -93,26 +101,13 @@ type Saved = std::sync::Arc<std::sync::Mutex<Vec<(String, Vec<u8>)>>>;
 fn save_plot_as_png_writes_the_plot_as_seen() {
     let saved: Saved = Saved::default();
     let sink = saved.clone();
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .with_step_dt(1.0 / 60.0)
-        .wgpu()
-        .build_eframe(move |cc| {
-            RotorLabApp::new(
-                cc,
-                AppOptions {
-                    url_fragment: "lesson=spinup".to_owned(),
-                    url_sink: None,
-                    clock_ms: Box::new(|| 0.0),
-                    save_file: Some(Box::new(move |name: &str, bytes: &[u8]| {
-                        sink.lock()
-                            .expect("saver lock")
-                            .push((name.to_owned(), bytes.to_vec()));
-                        Ok(name.to_owned())
-                    })),
-                },
-            )
-        });
+    let saver: rotorlab_web::FileSaver = Box::new(move |name: &str, bytes: &[u8]| {
+        sink.lock()
+            .expect("saver lock")
+            .push((name.to_owned(), bytes.to_vec()));
+        Ok(name.to_owned())
+    });
+    let mut h = harness_saving("lesson=spinup", Some(saver));
     h.run_steps(20);
     h.get_by_label("Save plot as PNG").click();
     h.run_steps(5);
