@@ -32,17 +32,31 @@ if command -v wasm-opt >/dev/null 2>&1 && wasm-opt --version 2>/dev/null | grep 
   say "warning: an old wasm-opt is on PATH ($(command -v wasm-opt)); the build disables wasm-opt anyway"
 fi
 
+# Installs Debian packages (after one apt-get update).
+apt_install() {
+  say "installing Debian packages: $*"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq "$@" >/dev/null
+}
+
+# scripts/serve.sh serves www/ with Python's http.server.
+if ! command -v python3 >/dev/null 2>&1; then
+  apt_install python3
+fi
+
 if [ "$what" = "test" ]; then
   packages="chromium chromium-driver mesa-vulkan-drivers libvulkan1 libegl1 libgl1 libgles2 fonts-dejavu-core"
   missing=""
   for p in $packages; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
   done
+  # The browser test runs on Node (any packaged nodejs >= 18 will do) and installs with npm.
+  command -v node >/dev/null 2>&1 || missing="$missing nodejs"
+  command -v npm >/dev/null 2>&1 || missing="$missing npm"
   if [ -n "$missing" ]; then
-    say "installing Debian packages:$missing"
-    export DEBIAN_FRONTEND=noninteractive
-    apt-get update -qq
-    apt-get install -y -qq $missing >/dev/null
+    # shellcheck disable=SC2086 # one word per package
+    apt_install $missing
   fi
   if [ ! -d tests/browser/node_modules/playwright-core ]; then
     say "installing npm packages of tests/browser (from package-lock.json)"
