@@ -10,6 +10,8 @@ use egui_plot::{Legend, Line, Plot, PlotImage, PlotPoint};
 const F_MAX: f64 = 60.0;
 /// Colour range below the peak, dB.
 const DB_RANGE: f64 = 60.0;
+/// Most points an order line is drawn with.
+const ORDER_LINE_POINTS: usize = 600;
 
 /// The spectrogram view.
 pub struct SpectrogramView {
@@ -248,9 +250,18 @@ impl SpectrogramView {
                     ));
                 }
                 if let Some(w) = omega {
+                    // Ω(t) is smooth on the plot's scale: at most ORDER_LINE_POINTS points (and
+                    // the newest row) draw it as well as all 12 000 rows would, far cheaper.
+                    let n = history.len();
+                    let stride = n.div_ceil(ORDER_LINE_POINTS).max(1);
+                    let rows: Vec<usize> = (0..n)
+                        .step_by(stride)
+                        .chain((n > 0 && !(n - 1).is_multiple_of(stride)).then(|| n - 1))
+                        .collect();
                     for &k in &self.orders {
-                        let pts: Vec<[f64; 2]> = (0..history.len())
-                            .filter_map(|i| history.row(i))
+                        let pts: Vec<[f64; 2]> = rows
+                            .iter()
+                            .filter_map(|&i| history.row(i))
                             .map(|r| [r[0], f64::from(k) * r[w] / std::f64::consts::TAU])
                             .filter(|p| p[1] <= F_MAX)
                             .collect();
