@@ -170,6 +170,21 @@ async function testBackend(base, backend, figures) {
     const linked = bytes.includes(Buffer.from("Source\0#lesson=spinup"));
     check(named && sized && linked && pa.distinct > 20 && pa.dominantFraction < 0.97,
       `${backend.name}: Save plot as PNG downloads ${download.suggestedFilename()} (${img.width}×${img.height} px for a ${plot[2]}×${plot[3]} plot, ${pa.distinct} colours, link inside: ${linked})`);
+
+    // "Save view as PNG" downloads the 3D view (blades and all) the same way.
+    const view3d = widget(p2, "view3d");
+    const [viewDownload] = await Promise.all([
+      page.waitForEvent("download", { timeout: 60_000 }),
+      clickWidget(page, "save-view-png"),
+    ]);
+    const viewFile = path.join(outDir, `${backend.name}-view.png`);
+    await viewDownload.saveAs(viewFile);
+    const viewBytes = fs.readFileSync(viewFile);
+    const viewImg = PNG.sync.read(viewBytes);
+    const va = analyseRegion(viewBytes, [0, 0, viewImg.width, viewImg.height]);
+    const viewSized = Math.abs(viewImg.width - view3d[2] * dpr) <= 2 && Math.abs(viewImg.height - view3d[3] * dpr) <= 2;
+    check(viewDownload.suggestedFilename() === "rotorlab-spinup-3d.png" && viewSized && va.bladeLike > 200,
+      `${backend.name}: Save view as PNG downloads ${viewDownload.suggestedFilename()} (${viewImg.width}×${viewImg.height} px, ${va.bladeLike} blade pixels)`);
     const errors = log.filter(isError);
     check(errors.length === 0, `${backend.name}: no console errors`, log.join("\n"));
   } catch (err) {

@@ -97,8 +97,26 @@ fn the_other_tabs_match_their_snapshots() {
 /// Files saved through the app's file saver.
 type Saved = std::sync::Arc<std::sync::Mutex<Vec<(String, Vec<u8>)>>>;
 
-#[test]
-fn save_plot_as_png_writes_the_plot_as_seen() {
+/// A saved PNG, decoded.
+struct SavedPng {
+    name: String,
+    size: (u32, u32),
+    source: String,
+    rgba: Vec<u8>,
+}
+
+impl SavedPng {
+    /// Distinct colours in the image.
+    fn colours(&self) -> usize {
+        let mut c: Vec<&[u8]> = self.rgba.chunks_exact(4).collect();
+        c.sort_unstable();
+        c.dedup();
+        c.len()
+    }
+}
+
+/// Opens the spin-up lesson, lets it run, clicks `button` and returns the one file it saved.
+fn save_with(button: &str) -> SavedPng {
     let saved: Saved = Saved::default();
     let sink = saved.clone();
     let saver: rotorlab_web::FileSaver = Box::new(move |name: &str, bytes: &[u8]| {
@@ -109,37 +127,82 @@ fn save_plot_as_png_writes_the_plot_as_seen() {
     });
     let mut h = harness_saving("lesson=spinup", Some(saver));
     h.run_steps(20);
-    h.get_by_label("Save plot as PNG").click();
+    h.get_by_label(button).click();
+    h.run_steps(1);
+    // The pointer leaves the button before the frame is captured (kittest draws it).
+    h.hover_at(egui::pos2(1.0, 790.0));
     h.run_steps(5);
     let saved = saved.lock().expect("saver lock");
     assert_eq!(saved.len(), 1, "one file saved: {:?}", h.state().notices());
     let (name, bytes) = &saved[0];
-    assert_eq!(name, "rotorlab-spinup-spectrogram.png");
-
     let decoder = png::Decoder::new(std::io::Cursor::new(bytes.as_slice()));
     let mut reader = decoder.read_info().expect("a PNG header");
     let info = reader.info();
-    let (w, h_px) = (info.width, info.height);
+    let size = (info.width, info.height);
     let source = info
         .uncompressed_latin1_text
         .iter()
         .find(|t| t.keyword == "Source")
         .map(|t| t.text.clone())
         .expect("the scenario link inside");
-    assert!(source.starts_with("#lesson=spinup"), "{source}");
-    // The plot area fills the width right of the side panel and the lower half of the window.
-    assert!(
-        (300..1280).contains(&w) && (200..800).contains(&h_px),
-        "{w}×{h_px}"
-    );
     let mut rgba = vec![0; reader.output_buffer_size().expect("buffer size")];
     reader.next_frame(&mut rgba).expect("pixels");
+    SavedPng {
+        name: name.clone(),
+        size,
+        source,
+        rgba,
+    }
+}
+
+#[test]
+fn save_plot_as_png_writes_the_plot_as_seen() {
+    let png = save_with("Save plot as PNG");
+    assert_eq!(png.name, "rotorlab-spinup-spectrogram.png");
+    assert!(png.source.starts_with("#lesson=spinup"), "{}", png.source);
+    // The plot area fills the width right of the side panel and the lower half of the window.
+    let (w, h) = png.size;
+    assert!(
+        (300..1280).contains(&w) && (200..800).contains(&h),
+        "{w}×{h}"
+    );
     // A drawn spectrogram: many distinct colours, not a blank panel.
-    let mut colours: Vec<[u8; 4]> = rgba
+    assert!(png.colours() > 50, "{} colours", png.colours());
+}
+
+#[test]
+fn save_view_as_png_writes_the_3d_view_without_its_controls() {
+    let png = save_with("Save view as PNG");
+    assert_eq!(png.name, "rotorlab-spinup-3d.png");
+    assert!(png.source.starts_with("#lesson=spinup"), "{}", png.source);
+    // The 3D view: right of the side panel, the upper half of the window.
+    let (w, h) = png.size;
+    assert!(
+        (300..1280).contains(&w) && (150..800).contains(&h),
+        "{w}×{h}"
+    );
+    // The blades' colours are in it (strongly saturated pixels: only the blades are).
+    let saturated = png
+        .rgba
         .chunks_exact(4)
-        .map(|c| [c[0], c[1], c[2], c[3]])
+        .filter(|c| {
+            let (max, min) = (c[0].max(c[1]).max(c[2]), c[0].min(c[1]).min(c[2]));
+            max > 90 && max - min > 70
+        })
+        .count();
+    assert!(saturated > 200, "{saturated} blade pixels");
+    // Without the controls: the button's own label is not drawn, so the top-right corner,
+    // where it sits, holds only the scene's background.
+    let corner: Vec<&[u8]> = (8..28)
+        .flat_map(|y| {
+            let row = (y * w) as usize;
+            ((w - 150) as usize..(w - 10) as usize).map(move |x| (row + x) * 4)
+        })
+        .map(|k| &png.rgba[k..k + 4])
         .collect();
-    colours.sort_unstable();
-    colours.dedup();
-    assert!(colours.len() > 50, "{} colours", colours.len());
+    let first = corner[0];
+    assert!(
+        corner.iter().all(|c| *c == first),
+        "the corner is one colour"
+    );
 }

@@ -479,6 +479,7 @@ impl eframe::App for RotorLabApp {
         let start = (self.clock_ms)();
         let ctx = ui.ctx().clone();
         let dt = f64::from(ctx.input(|i| i.stable_dt));
+        self.plot_export.begin_frame(&ctx);
         self.keyboard(&ctx);
         self.advance(dt);
         self.mode_phase += dt;

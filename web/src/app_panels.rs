@@ -4,6 +4,7 @@
 use crate::app::{RotorLabApp, SPEEDS};
 use crate::lesson::{Lesson, Tab};
 use crate::params::{self, BLADE_COLUMNS, Group, PARAMS};
+use crate::plot_export::ExportTarget;
 use crate::render::{SceneCallback, SceneFrame};
 
 const WARN: egui::Color32 = egui::Color32::from_rgb(235, 150, 60);
@@ -349,7 +350,8 @@ impl RotorLabApp {
                 self.tab.slug()
             );
             let source = format!("#{}", self.url_state().to_fragment());
-            self.plot_export.request(ui.ctx(), name, rect, source);
+            self.plot_export
+                .request(ui.ctx(), ExportTarget::Plot, name, rect, source);
         }
         let Ok(runner) = self.session.runner() else {
             let msg = self.session.runner().err().unwrap_or_default().to_owned();
@@ -438,7 +440,18 @@ impl RotorLabApp {
                 ui.visuals().text_color(),
             );
         }
-        // Overlay: motion exaggeration and a hint.
+        if self.plot_export.capturing(ExportTarget::View) {
+            // The frame being saved: the picture with its exaggeration, without the controls.
+            painter.text(
+                rect.left_top() + egui::vec2(8.0, 8.0),
+                egui::Align2::LEFT_TOP,
+                format!("motion ×{:.0}", self.exaggeration),
+                egui::FontId::proportional(14.0),
+                egui::Color32::from_gray(200),
+            );
+            return;
+        }
+        // Overlay: motion exaggeration, saving the view, and a hint.
         let overlay =
             egui::Rect::from_min_size(rect.min + egui::vec2(8.0, 8.0), egui::vec2(300.0, 24.0));
         let mut child = ui.new_child(egui::UiBuilder::new().max_rect(overlay));
@@ -454,6 +467,20 @@ impl RotorLabApp {
                 .on_hover_text("Exaggerates the fuselage (or stand) motion in the 3D view");
             self.note_widget("exaggeration", r.rect);
         });
+        let button = egui::Rect::from_min_size(
+            rect.right_top() + egui::vec2(-158.0, 8.0),
+            egui::vec2(150.0, 22.0),
+        );
+        let r = ui
+            .put(button, egui::Button::new("Save view as PNG").small())
+            .on_hover_text("Saves the 3D view as a PNG image (with this scenario's link inside)");
+        self.note_widget("save-view-png", r.rect);
+        if r.clicked() && !self.plot_export.busy() {
+            let name = format!("rotorlab-{}-3d.png", self.session.lesson.id());
+            let source = format!("#{}", self.url_state().to_fragment());
+            self.plot_export
+                .request_next_frame(ExportTarget::View, name, rect, source);
+        }
         painter.text(
             rect.left_bottom() + egui::vec2(8.0, -8.0),
             egui::Align2::LEFT_BOTTOM,

@@ -1,4 +1,4 @@
-//! Export of a plot as PNG.
+//! Export of a plot (or the 3D view) as PNG.
 //!
 //! The app asks the integration (eframe on the web and natively, egui_kittest in the tests) for a
 //! screenshot of the next frame, crops it to the plot's rectangle and encodes it as PNG, with the
@@ -13,8 +13,18 @@ const MAX_WAIT_FRAMES: u32 = 120;
 /// A screenshot slot filled by the integration's callback.
 type Slot = Arc<Mutex<Option<Arc<egui::ColorImage>>>>;
 
+/// What an export captures.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum ExportTarget {
+    /// The open plot tab.
+    Plot,
+    /// The 3D view (drawn without its controls while it is captured).
+    View,
+}
+
 /// One requested export.
 struct Pending {
+    target: ExportTarget,
     /// File name to save under.
     name: String,
     /// The plot's rectangle, points.
@@ -30,16 +40,58 @@ struct Pending {
 /// A finished export: the file name and the PNG bytes, or why it failed.
 pub(crate) type Finished = Result<(String, Vec<u8>), String>;
 
+/// An export asked for in this frame, whose screenshot is requested in the next one (so the
+/// frame captured is drawn knowing it is captured, e.g. without the 3D view's controls).
+struct Deferred {
+    target: ExportTarget,
+    name: String,
+    rect: egui::Rect,
+    source: String,
+}
+
 /// The export of a plot as PNG, at most one at a time.
 #[derive(Default)]
 pub(crate) struct PlotExport {
+    deferred: Option<Deferred>,
     pending: Option<Pending>,
 }
 
 impl PlotExport {
-    /// Whether an export is waiting for its screenshot.
+    /// Whether an export is under way.
     pub(crate) fn busy(&self) -> bool {
-        self.pending.is_some()
+        self.deferred.is_some() || self.pending.is_some()
+    }
+
+    /// Whether an export of `target` is under way: the frames drawn until its screenshot
+    /// arrives are the ones captured.
+    pub(crate) fn capturing(&self, target: ExportTarget) -> bool {
+        self.deferred.as_ref().is_some_and(|d| d.target == target)
+            || self.pending.as_ref().is_some_and(|p| p.target == target)
+    }
+
+    /// Asks for an export of `rect` (points) as `name` (see [`PlotExport::request`]), with the
+    /// screenshot requested at the start of the next frame, which is drawn as captured.
+    pub(crate) fn request_next_frame(
+        &mut self,
+        target: ExportTarget,
+        name: String,
+        rect: egui::Rect,
+        source: String,
+    ) {
+        self.deferred = Some(Deferred {
+            target,
+            name,
+            rect,
+            source,
+        });
+    }
+
+    /// Requests the screenshot of an export deferred from the last frame (call at the start of
+    /// a frame).
+    pub(crate) fn begin_frame(&mut self, ctx: &egui::Context) {
+        if let Some(d) = self.deferred.take() {
+            self.request(ctx, d.target, d.name, d.rect, d.source);
+        }
     }
 
     /// Asks for a screenshot of the next frame, to be cropped to `rect` (points) and saved as
@@ -47,6 +99,7 @@ impl PlotExport {
     pub(crate) fn request(
         &mut self,
         ctx: &egui::Context,
+        target: ExportTarget,
         name: String,
         rect: egui::Rect,
         source: String,
@@ -61,6 +114,7 @@ impl PlotExport {
             repaint.request_repaint();
         });
         self.pending = Some(Pending {
+            target,
             name,
             rect,
             pixels_per_point: ctx.pixels_per_point(),
