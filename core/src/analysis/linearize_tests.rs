@@ -175,4 +175,9 @@ fn chain_mode_labels_follow_energy() {
     assert_eq!(modes[0].label, "heavy");
     assert_eq!(modes[3].label, "light");
     assert!(modes[0].per_rev.is_none());
+    // A rotor at rest to rounding (a Newton equilibrium's Ω) has no per-rev values either.
+    let at_rest = modes_of(&a, &dofs, 1.7e-22).unwrap();
+    assert!(at_rest.iter().all(|m| m.per_rev.is_none()));
+    let spinning = modes_of(&a, &dofs, 2.0).unwrap();
+    assert!((spinning[0].per_rev.unwrap() - lo / 2.0).abs() < 1e-9);
 }

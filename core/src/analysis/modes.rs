@@ -19,6 +19,11 @@ use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 
+/// Slowest rotor speed that per-rev frequencies are given for, rad/s (10⁻⁵ rpm): below it the
+/// rotor stands still for the purpose, and a Newton equilibrium of a rotor at rest, whose Ω is
+/// zero only to rounding (about 10⁻²² rad/s), does not give per-rev values of 10²².
+pub const MIN_OMEGA_FOR_PER_REV: f64 = 1e-6;
+
 /// One mode of a linear model. Serialized as the stable JSON shape scripts use.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Mode {
@@ -43,7 +48,8 @@ pub struct Mode {
 }
 
 impl Mode {
-    /// Builds a mode from its eigenvalue; `omega` is the rotor speed for per-rev, rad/s.
+    /// Builds a mode from its eigenvalue; `omega` is the rotor speed for per-rev, rad/s (no
+    /// per-rev value below [`MIN_OMEGA_FOR_PER_REV`]).
     pub fn from_eigenvalue(
         lambda: C64,
         omega: f64,
@@ -58,7 +64,7 @@ impl Mode {
             freq_rad_s: w,
             freq_hz: w / TAU,
             natural_freq_rad_s: wn,
-            per_rev: if omega.abs() > 0.0 && omega.is_finite() {
+            per_rev: if omega.abs() >= MIN_OMEGA_FOR_PER_REV && omega.is_finite() {
                 Some(w / omega.abs())
             } else {
                 None
