@@ -16,6 +16,8 @@ pub struct CampbellView {
     pub steps: usize,
     /// Show the fixed-frame (multi-blade) frequencies instead of the rotating-frame ones.
     pub fixed_frame: bool,
+    /// Show the blade modes (flap, lag, coning) only.
+    pub rotor_only: bool,
     analysis: SlicedAnalysis,
 }
 
@@ -27,6 +29,8 @@ impl CampbellView {
             to,
             steps: 24,
             fixed_frame,
+            // The fixed frame is for ground resonance, where the hub modes are the point.
+            rotor_only: !fixed_frame,
             analysis: SlicedAnalysis::default(),
         }
     }
@@ -53,6 +57,7 @@ impl CampbellView {
         ui.horizontal_wrapped(|ui| {
             super::omega_sweep_ui(ui, &mut self.from, &mut self.to, &mut self.steps, 100);
             ui.checkbox(&mut self.fixed_frame, "fixed frame (multi-blade)");
+            ui.checkbox(&mut self.rotor_only, "flap & lag only");
             self.analysis.progress_ui(ui);
         });
         if let Some(e) = self.analysis.error() {
@@ -66,7 +71,10 @@ impl CampbellView {
         let (from, to) = (self.from.min(self.to), self.from.max(self.to));
         let mut series: std::collections::BTreeMap<String, Vec<[f64; 2]>> = Default::default();
         for p in points {
-            for m in p.modes.iter().filter(|m| m.im > 0.0) {
+            let shown = |m: &&rotorlab::analysis::Mode| {
+                m.im > 0.0 && (!self.rotor_only || super::modes_view::is_rotor_mode(m))
+            };
+            for m in p.modes.iter().filter(shown) {
                 series
                     .entry(m.label.clone())
                     .or_default()

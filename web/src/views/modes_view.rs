@@ -66,7 +66,8 @@ fn has_word(label: &str, word: &str) -> bool {
         .any(|w| w.eq_ignore_ascii_case(word))
 }
 
-fn is_rotor_mode(m: &Mode) -> bool {
+/// Whether `m` is a blade mode (flap, lag or coning by its label).
+pub(crate) fn is_rotor_mode(m: &Mode) -> bool {
     ["flap", "lag", "coning"]
         .iter()
         .any(|w| has_word(&m.label, w))
