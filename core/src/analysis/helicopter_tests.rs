@@ -326,3 +326,56 @@ fn locus_over_rotor_speed_is_tracked() {
         assert!((w[1].param - w[0].param - 1.0).abs() < 1e-12);
     }
 }
+
+/// The modes lesson's helicopter (seed-spinup with lag hinges free, fuselage on its holds) at
+/// Ω = 50 rad/s, seen on the blades through the multi-blade system.
+/// - Every blade mode is stable: flap undamped, lag damped, nothing in the model feeds energy
+///   in. (Freezing the periodic blade-coordinate system at one azimuth instead gives the
+///   progressive flap σ ≈ +0.04 1/s.)
+/// - The progressive flap mode is at (ν_β + 1)Ω ≈ 102 rad/s in the fixed frame, far from every
+///   fuselage mode (≤ 8 rad/s), so on the blades it is within 1.5 % of the differential flap,
+///   which loads the hub not at all: each blade flaps at ν_β Ω.
+/// - Its blade frequency is its fixed-frame frequency less Ω.
+#[test]
+fn rotating_view_of_the_multiblade_modes_is_stable_and_blade_consistent() {
+    let mut s = Scenario::preset("seed-spinup").unwrap();
+    for (k, v) in [
+        ("rotor.lag.mode", "free"),
+        ("rotor.lag.stiffness", "2.5e5"),
+        ("rotor.lag.damping", "620"),
+        ("rotor.speed.mode", "constant"),
+        ("rotor.speed.omega0", "50"),
+        ("rotor.speed.omega_set", "50"),
+    ] {
+        s.set(k, v).unwrap();
+    }
+    let at = OperatingPoint::Equilibrium;
+    let blades = scenario_modes(&s, at, Frame::RotatingFromMultiBlade).unwrap();
+    let fixed = scenario_modes(&s, at, Frame::MultiBlade).unwrap();
+    assert_eq!(blades.frame, Frame::RotatingFromMultiBlade);
+    let freq = |rep: &ModesReport, label: &str| {
+        rep.modes
+            .iter()
+            .find(|m| m.im > 0.0 && m.label == label)
+            .unwrap_or_else(|| panic!("no {label} mode"))
+            .im
+    };
+    let blade_modes = blades.modes.iter().filter(|m| {
+        ["flap", "lag", "coning"]
+            .iter()
+            .any(|w| m.label.contains(w))
+    });
+    for m in blade_modes {
+        assert!(m.re <= 1e-6, "{} has σ = {}", m.label, m.re);
+    }
+    let omega = blades.omega;
+    assert!((omega - 50.0).abs() < 1e-6);
+    let progressive = freq(&blades, "progressive flap");
+    let differential = freq(&blades, "differential flap");
+    assert!(
+        (progressive / differential - 1.0).abs() < 0.015,
+        "progressive flap {progressive} rad/s on the blades, differential {differential}"
+    );
+    let in_fixed = freq(&fixed, "progressive flap");
+    assert!((progressive - (in_fixed - omega)).abs() < 1e-9);
+}

@@ -83,6 +83,9 @@ pub struct LocusModel {
     pub dofs: Vec<DofInfo>,
     /// Rotor speed Ω for per-rev figures and normalization, rad/s (0 if none).
     pub omega: f64,
+    /// `a` is a multi-blade system whose cyclic modes are to be shown at their rotating-frame
+    /// frequencies (see [`super::Frame::RotatingFromMultiBlade`]).
+    pub rotating_view: bool,
 }
 
 /// One point of the locus: the parameter value and the modes in branch order.
@@ -221,7 +224,12 @@ impl<F: FnMut(f64) -> Result<LocusModel, AnalysisError>> LocusSweep<F> {
             } else {
                 mode_label(&v, eig.values[i], &lm.dofs, lm.omega)
             };
-            modes.push(Mode::from_eigenvalue(eig.values[i], lm.omega, label, part));
+            let shown = if lm.rotating_view && !lm.dofs.is_empty() {
+                super::mbc::rotating_frame_eigenvalue(&v, eig.values[i], &lm.dofs, lm.omega)
+            } else {
+                eig.values[i]
+            };
+            modes.push(Mode::from_eigenvalue(shown, lm.omega, label, part));
             vals.push(eig.values[i]);
             vecs.set_column(b, &col);
         }

@@ -327,26 +327,7 @@ pub fn mbc_label(
         }),
         MbcKind::Differential => Some(format!("{rotor}differential {}", m.motion)),
         MbcKind::Cos(h) | MbcKind::Sin(h) => {
-            let find = |want: MbcKind| {
-                dofs.iter().position(|d| {
-                    d.mbc.as_ref().is_some_and(|x| {
-                        x.rotor == m.rotor && x.motion == m.motion && x.kind == want
-                    })
-                })
-            };
-            let (ic, is) = (find(MbcKind::Cos(h))?, find(MbcKind::Sin(h))?);
-            let (mut c, mut s) = (v[dofs[ic].position], v[dofs[is].position]);
-            if lambda.im < 0.0 {
-                c = c.conj();
-                s = s.conj();
-            }
-            let i = C64::new(0.0, 1.0);
-            let forward = (c + i * s).norm_sqr() >= (c - i * s).norm_sqr();
-            let wf = if forward {
-                lambda.im.abs()
-            } else {
-                -lambda.im.abs()
-            };
+            let wf = cyclic_whirl(v, lambda, dofs, lead, h)?;
             let dir = if wf > h as f64 * omega.abs() {
                 "progressive"
             } else {
@@ -358,5 +339,52 @@ pub fn mbc_label(
                 format!("{rotor}{dir} {} (cyclic {h})", m.motion)
             })
         }
+    }
+}
+
+/// The signed whirl frequency ω_f (positive forward, with the rotor), rad/s, of a mode whose
+/// leading DOF `lead` is one of the harmonic-`h` cyclic pair (q_hc, q_hs): forward when
+/// \|c + i s\|² ≥ \|c − i s\|² for the complex amplitudes at ω > 0.
+fn cyclic_whirl(v: &[C64], lambda: C64, dofs: &[DofInfo], lead: usize, h: usize) -> Option<f64> {
+    let m = dofs[lead].mbc.as_ref()?;
+    let find = |want: MbcKind| {
+        dofs.iter().position(|d| {
+            d.mbc
+                .as_ref()
+                .is_some_and(|x| x.rotor == m.rotor && x.motion == m.motion && x.kind == want)
+        })
+    };
+    let (ic, is) = (find(MbcKind::Cos(h))?, find(MbcKind::Sin(h))?);
+    let (mut c, mut s) = (v[dofs[ic].position], v[dofs[is].position]);
+    if lambda.im < 0.0 {
+        c = c.conj();
+        s = s.conj();
+    }
+    let i = C64::new(0.0, 1.0);
+    let forward = (c + i * s).norm_sqr() >= (c - i * s).norm_sqr();
+    Some(if forward {
+        lambda.im.abs()
+    } else {
+        -lambda.im.abs()
+    })
+}
+
+/// The eigenvalue λ = σ ± iω_F of a multi-blade mode as seen on the blades: the same σ, and
+/// for a mode led by a harmonic-h cyclic coordinate the rotating-frame frequency |ω_f − hΩ|
+/// (ω_f the signed whirl frequency); collective, differential and non-rotor modes unchanged.
+pub fn rotating_frame_eigenvalue(v: &[C64], lambda: C64, dofs: &[DofInfo], omega: f64) -> C64 {
+    let share = super::participation(v, lambda, dofs);
+    let Some(lead) = (0..dofs.len()).max_by(|&a, &b| share[a].total_cmp(&share[b])) else {
+        return lambda;
+    };
+    let Some(MbcKind::Cos(h) | MbcKind::Sin(h)) = dofs[lead].mbc.as_ref().map(|m| m.kind) else {
+        return lambda;
+    };
+    match cyclic_whirl(v, lambda, dofs, lead, h) {
+        Some(wf) => {
+            let w = (wf - h as f64 * omega.abs()).abs();
+            C64::new(lambda.re, if lambda.im < 0.0 { -w } else { w })
+        }
+        None => lambda,
     }
 }

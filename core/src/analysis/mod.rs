@@ -37,7 +37,8 @@ pub use linearize::{
 pub use locus::{LocusModel, LocusPoint, LocusSweep, Spacing, SweepSpec};
 pub use mbc::{MbcDof, MbcKind, MbcTransform, mbc_label};
 pub use modes::{
-    Mode, least_stable, mode_label, modes_from_eigen, modes_of, participation, pattern_name,
+    Mode, least_stable, mode_label, modes_from_eigen, modes_from_eigen_in, modes_of, participation,
+    pattern_name,
 };
 pub use scenario::{
     CampbellData, Frame, ModesReport, OMEGA_KEY, Operating, OperatingPoint, StabilityPoint,

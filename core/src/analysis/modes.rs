@@ -237,6 +237,18 @@ pub fn modes_of(
 
 /// Modes from a ready eigen-decomposition (see [`modes_of`]).
 pub fn modes_from_eigen(eig: &EigenDecomposition, dofs: &[DofInfo], omega: f64) -> Vec<Mode> {
+    modes_from_eigen_in(eig, dofs, omega, false)
+}
+
+/// As [`modes_from_eigen`]; with `rotating_view` the decomposition is of a multi-blade system
+/// and each cyclic mode is given at its rotating-frame frequency
+/// (see [`super::mbc::rotating_frame_eigenvalue`]).
+pub fn modes_from_eigen_in(
+    eig: &EigenDecomposition,
+    dofs: &[DofInfo],
+    omega: f64,
+    rotating_view: bool,
+) -> Vec<Mode> {
     let n = eig.values.len();
     let mut v = vec![C64::new(0.0, 0.0); n];
     let mut modes: Vec<Mode> = (0..n)
@@ -245,7 +257,12 @@ pub fn modes_from_eigen(eig: &EigenDecomposition, dofs: &[DofInfo], omega: f64) 
                 v[i] = *c;
             }
             let (label, part) = mode_label(&v, eig.values[k], dofs, omega);
-            Mode::from_eigenvalue(eig.values[k], omega, label, part)
+            let shown = if rotating_view && !dofs.is_empty() {
+                super::mbc::rotating_frame_eigenvalue(&v, eig.values[k], dofs, omega)
+            } else {
+                eig.values[k]
+            };
+            Mode::from_eigenvalue(shown, omega, label, part)
         })
         .collect();
     modes.sort_by(|a, b| {

@@ -49,6 +49,14 @@ pub enum Frame {
     Rotating,
     /// Multi-blade (Coleman) coordinates of the main rotor: fixed frame.
     MultiBlade,
+    /// Rotating-frame frequencies from the multi-blade system, for a root locus or fan diagram
+    /// in blade terms. When the hub moves and N ≥ 3 the blade-coordinate system is periodic,
+    /// and freezing it at one azimuth (`Rotating`) misplaces real parts (a slightly "unstable"
+    /// flap root of a conservative rotor); the multi-blade system is time-invariant, so its
+    /// eigenvalues are used, each cyclic mode shown at its rotating-frame frequency |ω_f − hΩ|
+    /// (collective and differential modes have the same frequency in both frames, and real
+    /// parts are the same in both). Otherwise the same as `Rotating`.
+    RotatingFromMultiBlade,
 }
 
 fn scenario_err(e: impl std::fmt::Display) -> AnalysisError {
@@ -177,6 +185,11 @@ fn resolve_frame(s: &Scenario, heli: &Helicopter, frame: Frame) -> Frame {
             Frame::MultiBlade
         }
         Frame::Auto => Frame::Rotating,
+        Frame::RotatingFromMultiBlade
+            if !(support_moves(s) && blade_count(heli, RotorKind::Main) >= 3) =>
+        {
+            Frame::Rotating
+        }
         f => f,
     }
 }
@@ -194,7 +207,7 @@ fn state_matrix(
     state_jacobian(heli, t, x, rel, |h, j| h.tangent_scale(x, j), &mut a)?;
     let dofs = heli.dofs();
     let omega = heli.rotor_speed(x);
-    if frame == Frame::MultiBlade {
+    if matches!(frame, Frame::MultiBlade | Frame::RotatingFromMultiBlade) {
         let tr = MbcTransform::new(&dofs, n, 0)?;
         let psi = Linearizable::rotor_azimuth(heli, x, 0).unwrap_or(0.0);
         let am = tr.transform_state_matrix(&a, psi, omega)?;
@@ -212,7 +225,13 @@ pub fn scenario_modes(
     let mut op = operating_point(s, at)?;
     let frame = resolve_frame(s, &op.heli, frame);
     let (a, dofs, omega) = state_matrix(&mut op.heli, op.time, &op.state, frame)?;
-    let modes = modes_of(&a, &dofs, omega)?;
+    let eig = super::eigen_decomposition(&a)?;
+    let modes = super::modes::modes_from_eigen_in(
+        &eig,
+        &dofs,
+        omega,
+        frame == Frame::RotatingFromMultiBlade,
+    );
     Ok(ModesReport {
         omega,
         frame,
@@ -240,7 +259,12 @@ pub fn scenario_locus(
         let mut op = operating_point(&sc, at)?;
         let fr = resolve_frame(&sc, &op.heli, frame);
         let (a, dofs, omega) = state_matrix(&mut op.heli, op.time, &op.state, fr)?;
-        Ok(LocusModel { a, dofs, omega })
+        Ok(LocusModel {
+            a,
+            dofs,
+            omega,
+            rotating_view: fr == Frame::RotatingFromMultiBlade,
+        })
     })
 }
 

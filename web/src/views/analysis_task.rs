@@ -120,8 +120,13 @@ impl AnalysisTask {
                 s.set("rotor.speed.mode", "constant")
                     .map_err(|e| e.to_string())?;
                 Work::Locus(Box::new(
-                    scenario_locus(&s, spec, OperatingPoint::Equilibrium, Frame::Rotating)
-                        .map_err(err)?,
+                    scenario_locus(
+                        &s,
+                        spec,
+                        OperatingPoint::Equilibrium,
+                        Frame::RotatingFromMultiBlade,
+                    )
+                    .map_err(err)?,
                 ))
             }
             AnalysisKind::Campbell { from, to, steps } => {
@@ -134,7 +139,7 @@ impl AnalysisTask {
                         &s,
                         spec.clone(),
                         OperatingPoint::Equilibrium,
-                        Frame::Rotating,
+                        Frame::RotatingFromMultiBlade,
                     )
                     .map_err(err)?,
                 );
