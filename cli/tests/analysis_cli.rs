@@ -43,6 +43,40 @@ fn modes_json_has_the_documented_shape() {
 }
 
 #[test]
+fn blade_view_frame_gives_stable_blade_modes() {
+    // The modes lesson's helicopter at 50 rad/s: every blade mode stable on the blades.
+    let v = json(&rotorlab(&[
+        "modes",
+        "seed-spinup",
+        "--set",
+        "rotor.lag.mode=free",
+        "--set",
+        "rotor.lag.stiffness=2.5e5",
+        "--set",
+        "rotor.lag.damping=620",
+        "--set",
+        "rotor.speed.omega0=50",
+        "--set",
+        "rotor.speed.omega_set=50",
+        "--at",
+        "equilibrium",
+        "--frame",
+        "blade-view",
+        "--json",
+    ]));
+    assert_eq!(v["frame"], "rotating_from_multi_blade");
+    let modes = v["modes"].as_array().unwrap();
+    let blade: Vec<_> = modes
+        .iter()
+        .filter(|m| m["label"].as_str().unwrap().contains("flap"))
+        .collect();
+    assert!(blade.len() >= 4, "{blade:?}");
+    for m in blade {
+        assert!(m["re"].as_f64().unwrap() <= 1e-6, "{m}");
+    }
+}
+
+#[test]
 fn locus_json_is_a_list_of_param_points() {
     let v = json(&rotorlab(&[
         "locus",

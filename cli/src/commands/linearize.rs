@@ -50,6 +50,9 @@ pub enum FrameArg {
     Rotating,
     /// Multi-blade (Coleman) coordinates: the fixed frame.
     MultiBlade,
+    /// Blade frequencies of the multi-blade modes (what the page's root locus shows): exact
+    /// real parts when the hub moves, cyclic modes at |ω_f − hΩ|.
+    BladeView,
 }
 
 impl From<FrameArg> for Frame {
@@ -58,6 +61,7 @@ impl From<FrameArg> for Frame {
             FrameArg::Auto => Frame::Auto,
             FrameArg::Rotating => Frame::Rotating,
             FrameArg::MultiBlade => Frame::MultiBlade,
+            FrameArg::BladeView => Frame::RotatingFromMultiBlade,
         }
     }
 }
