@@ -113,6 +113,26 @@ function analyseRegion(pngBuffer, [x, y, w, h]) {
 function median(xs) { const s = [...xs].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; }
 function percentile(xs, p) { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.floor(p * s.length))]; }
 
+// Clicks the widget `name`, saves the download it starts as `file` and describes the PNG.
+async function savedPng(page, name, file) {
+  const [download] = await Promise.all([
+    page.waitForEvent("download", { timeout: 60_000 }),
+    clickWidget(page, name),
+  ]);
+  await download.saveAs(file);
+  const bytes = fs.readFileSync(file);
+  const img = PNG.sync.read(bytes);
+  return {
+    name: download.suggestedFilename(),
+    width: img.width,
+    height: img.height,
+    linked: bytes.includes(Buffer.from("Source\0#lesson=spinup")),
+    look: analyseRegion(bytes, [0, 0, img.width, img.height]),
+    // The image is the widget's rectangle [x, y, w, h] in device pixels.
+    fits: ([, , w, h], dpr) => Math.abs(img.width - w * dpr) <= 2 && Math.abs(img.height - h * dpr) <= 2,
+  };
+}
+
 async function testBackend(base, backend, figures) {
   console.log(`\n# ${backend.name}`);
   const { context } = await launch(backend.flags);
@@ -153,38 +173,16 @@ async function testBackend(base, backend, figures) {
     const p2 = await status(page);
     check(p1.paused && p2.paused && p2.sim_time === p1.sim_time, `${backend.name}: Pause stops simulated time (${p1.sim_time} → ${p2.sim_time} s)`);
 
-    // "Save plot as PNG" downloads the plot area as the page shows it, with the link inside.
-    const plot = widget(p2, "plot");
-    const [download] = await Promise.all([
-      page.waitForEvent("download", { timeout: 60_000 }),
-      clickWidget(page, "save-png"),
-    ]);
-    const file = path.join(outDir, `${backend.name}-plot.png`);
-    await download.saveAs(file);
-    const bytes = fs.readFileSync(file);
-    const img = PNG.sync.read(bytes);
+    // "Save plot as PNG" downloads the plot area as the page shows it, with the link inside;
+    // "Save view as PNG" the 3D view (blades and all) the same way.
     const dpr = await page.evaluate(() => window.devicePixelRatio);
-    const pa = analyseRegion(bytes, [0, 0, img.width, img.height]);
-    const named = download.suggestedFilename() === "rotorlab-spinup-spectrogram.png";
-    const sized = Math.abs(img.width - plot[2] * dpr) <= 2 && Math.abs(img.height - plot[3] * dpr) <= 2;
-    const linked = bytes.includes(Buffer.from("Source\0#lesson=spinup"));
-    check(named && sized && linked && pa.distinct > 20 && pa.dominantFraction < 0.97,
-      `${backend.name}: Save plot as PNG downloads ${download.suggestedFilename()} (${img.width}×${img.height} px for a ${plot[2]}×${plot[3]} plot, ${pa.distinct} colours, link inside: ${linked})`);
-
-    // "Save view as PNG" downloads the 3D view (blades and all) the same way.
-    const view3d = widget(p2, "view3d");
-    const [viewDownload] = await Promise.all([
-      page.waitForEvent("download", { timeout: 60_000 }),
-      clickWidget(page, "save-view-png"),
-    ]);
-    const viewFile = path.join(outDir, `${backend.name}-view.png`);
-    await viewDownload.saveAs(viewFile);
-    const viewBytes = fs.readFileSync(viewFile);
-    const viewImg = PNG.sync.read(viewBytes);
-    const va = analyseRegion(viewBytes, [0, 0, viewImg.width, viewImg.height]);
-    const viewSized = Math.abs(viewImg.width - view3d[2] * dpr) <= 2 && Math.abs(viewImg.height - view3d[3] * dpr) <= 2;
-    check(viewDownload.suggestedFilename() === "rotorlab-spinup-3d.png" && viewSized && va.bladeLike > 200,
-      `${backend.name}: Save view as PNG downloads ${viewDownload.suggestedFilename()} (${viewImg.width}×${viewImg.height} px, ${va.bladeLike} blade pixels)`);
+    const plot = await savedPng(page, "save-png", path.join(outDir, `${backend.name}-plot.png`));
+    const plotRect = widget(p2, "plot");
+    check(plot.name === "rotorlab-spinup-spectrogram.png" && plot.fits(plotRect, dpr) && plot.linked && plot.look.distinct > 20 && plot.look.dominantFraction < 0.97,
+      `${backend.name}: Save plot as PNG downloads ${plot.name} (${plot.width}×${plot.height} px for a ${plotRect[2]}×${plotRect[3]} plot, ${plot.look.distinct} colours, link inside: ${plot.linked})`);
+    const shot3d = await savedPng(page, "save-view-png", path.join(outDir, `${backend.name}-view.png`));
+    check(shot3d.name === "rotorlab-spinup-3d.png" && shot3d.fits(view, dpr) && shot3d.linked && shot3d.look.bladeLike > 200,
+      `${backend.name}: Save view as PNG downloads ${shot3d.name} (${shot3d.width}×${shot3d.height} px, ${shot3d.look.bladeLike} blade pixels)`);
     const errors = log.filter(isError);
     check(errors.length === 0, `${backend.name}: no console errors`, log.join("\n"));
   } catch (err) {
