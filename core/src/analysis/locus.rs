@@ -7,7 +7,7 @@
 //! minimized over one-to-one assignments (Hungarian algorithm).
 
 use super::assignment::min_cost_assignment;
-use super::{AnalysisError, C64, DofInfo, Mode, eigen_decomposition, modes::mode_label};
+use super::{AnalysisError, C64, DofInfo, Mode, eigen_decomposition, modes::mode_from_eigenvector};
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
@@ -219,17 +219,13 @@ impl<F: FnMut(f64) -> Result<LocusModel, AnalysisError>> LocusSweep<F> {
             for (r, c) in col.iter().enumerate() {
                 v[r] = *c;
             }
-            let (label, part) = if lm.dofs.is_empty() {
-                ("state".to_string(), Vec::new())
-            } else {
-                mode_label(&v, eig.values[i], &lm.dofs, lm.omega)
-            };
-            let shown = if lm.rotating_view && !lm.dofs.is_empty() {
-                super::mbc::rotating_frame_eigenvalue(&v, eig.values[i], &lm.dofs, lm.omega)
-            } else {
-                eig.values[i]
-            };
-            modes.push(Mode::from_eigenvalue(shown, lm.omega, label, part));
+            modes.push(mode_from_eigenvector(
+                &v,
+                eig.values[i],
+                &lm.dofs,
+                lm.omega,
+                lm.rotating_view,
+            ));
             vals.push(eig.values[i]);
             vecs.set_column(b, &col);
         }

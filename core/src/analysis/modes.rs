@@ -256,13 +256,7 @@ pub fn modes_from_eigen_in(
             for (i, c) in eig.vectors.column(k).iter().enumerate() {
                 v[i] = *c;
             }
-            let (label, part) = mode_label(&v, eig.values[k], dofs, omega);
-            let shown = if rotating_view && !dofs.is_empty() {
-                super::mbc::rotating_frame_eigenvalue(&v, eig.values[k], dofs, omega)
-            } else {
-                eig.values[k]
-            };
-            Mode::from_eigenvalue(shown, omega, label, part)
+            mode_from_eigenvector(&v, eig.values[k], dofs, omega, rotating_view)
         })
         .collect();
     modes.sort_by(|a, b| {
@@ -272,6 +266,28 @@ pub fn modes_from_eigen_in(
             .then(b.im.total_cmp(&a.im))
     });
     modes
+}
+
+/// The mode of eigenvalue `lambda` with eigenvector `v`: labeled from `dofs` ("state" when
+/// there are none), per-rev by `omega`; with `rotating_view`, a multi-blade mode is given at its
+/// rotating-frame frequency (see [`super::mbc::rotating_frame_eigenvalue`]).
+pub fn mode_from_eigenvector(
+    v: &[C64],
+    lambda: C64,
+    dofs: &[DofInfo],
+    omega: f64,
+    rotating_view: bool,
+) -> Mode {
+    if dofs.is_empty() {
+        return Mode::from_eigenvalue(lambda, omega, "state".to_owned(), Vec::new());
+    }
+    let (label, part) = mode_label(v, lambda, dofs, omega);
+    let shown = if rotating_view {
+        super::mbc::rotating_frame_eigenvalue(v, lambda, dofs, omega)
+    } else {
+        lambda
+    };
+    Mode::from_eigenvalue(shown, omega, label, part)
 }
 
 /// The least stable mode (largest real part) of a list, if any.
