@@ -24,7 +24,6 @@ pub struct SpectrogramView {
     pub one_per_rev: f64,
     /// Largest 1/rev amplitude seen in this run.
     pub one_per_rev_max: f64,
-    peak_db: f64,
     /// The held columns in dB, converted once each.
     levels: ColumnLevels,
     palette: Palette,
@@ -42,7 +41,7 @@ struct ColumnLevels {
     len: usize,
     /// The stream's column count when last read.
     seen_total: u64,
-    /// Largest level converted since the last reset, dB.
+    /// Largest level converted in this stream epoch, dB (the colour scale's top).
     peak_db: f32,
     /// The stream's epoch when last read (a new stream or a reset changes it).
     epoch: u64,
@@ -132,7 +131,6 @@ impl SpectrogramView {
             orders,
             one_per_rev: 0.0,
             one_per_rev_max: 0.0,
-            peak_db: -200.0,
             levels: ColumnLevels::default(),
             palette: Palette::default(),
         }
@@ -143,7 +141,6 @@ impl SpectrogramView {
         self.revision = u64::MAX;
         self.one_per_rev = 0.0;
         self.one_per_rev_max = 0.0;
-        self.peak_db = -200.0;
         self.levels = ColumnLevels::default();
     }
 
@@ -166,8 +163,7 @@ impl SpectrogramView {
         }
         self.levels.update(stream, live.epoch, bins);
         // Peak in dB over what is shown, for the colour scale (never shrinks within a run).
-        self.peak_db = self.peak_db.max(f64::from(self.levels.peak_db));
-        let peak = self.peak_db as f32;
+        let peak = self.levels.peak_db;
         let mut image = egui::ColorImage::filled([cols, bins], egui::Color32::BLACK);
         for j in 0..cols {
             let column = self.levels.column(j);
