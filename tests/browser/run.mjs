@@ -1,6 +1,6 @@
 // End-to-end test of the RotorLab web build in headless Chromium (Debian's /usr/bin/chromium,
 // driven by playwright-core; no browser download). Serves www/ on 127.0.0.1, then for WebGL2 and
-// for WebGPU (each with its own Chromium flag set, see shared/BROWSER.md):
+// for WebGPU (each with its own Chromium flag set: software rendering, no GPU needed):
 //   - waits for the app to report ready, checks the back-end it reports;
 //   - screenshots and checks that the 3D view holds blade pixels (not one flat colour);
 //   - checks that simulated time runs, and that clicking Pause stops it;
@@ -353,13 +353,27 @@ async function testLessons(base, figures) {
     check(/rotor\.blades\.1\.mass=/.test(heavy.fragment), `spinup: dragging blade 1's mass changes the scenario (${heavy.fragment})`);
     check(heavy.amp > 3 * base1.amp, `spinup: 1/rev amplitude grows with a heavier blade (${base1.amp.toExponential(3)} → ${heavy.amp.toExponential(3)} m/s²)`);
 
+    // The spin-up lesson's stability scan (Floquet: the fuselage is free) computes every speed and
+    // gives a verdict; it used to stop at its first point with a solver error and say "stable".
+    {
+      const { page } = await openLesson(context, base, "lesson=spinup");
+      try {
+        await clickWidget(page, "tab:Stability");
+        const st = await waitFor(page, "the spin-up stability scan", (s) => s.stability_done, 300_000);
+        check(st.stability_missing === 0 && /^(stable at all 37 speeds|unstable for)/.test(st.stability_verdict),
+          `spinup: the stability scan computes all 37 speeds (${st.stability_missing} missing): "${st.stability_verdict}"`);
+      } finally {
+        await page.close();
+      }
+    }
     // Ground resonance: nominal dampers are stable; lag dampers off (typed in the UI) open a band,
     // and a link with that state reproduces it.
     {
       const { page } = await openLesson(context, base, "lesson=ground-resonance");
       try {
         const nominal = await waitFor(page, "the stability scan", (s) => s.stability_done);
-        check(nominal.unstable_from === null, `ground-resonance: stable with the nominal dampers`);
+        check(nominal.unstable_from === null && nominal.stability_verdict.startsWith("stable at all"),
+          `ground-resonance: stable with the nominal dampers ("${nominal.stability_verdict}")`);
         // Hammond's dampers at a fifth: a band opens above the low speeds.
         await typeInto(page, "entry:rotor.lag.damping", "800");
         const st = await waitFor(page, "the rescan", (s) => /rotor\.lag\.damping=800/.test(s.url_fragment) && s.stability_done);

@@ -460,6 +460,8 @@ impl RotorLabApp {
             unstable_to: band.last().copied(),
             stability_done: self.stability.is_done()
                 && self.stability.is_current(self.session.revision()),
+            stability_missing: self.stability.missing(),
+            stability_verdict: self.stability.verdict().text(),
             locus_progress: [done, total],
             last_error: self.last_error.clone(),
             frame_cpu_ms: self.frame_cpu_ms,

@@ -39,6 +39,10 @@ pub struct PageStatus {
     pub unstable_to: Option<f64>,
     /// The stability scan is complete.
     pub stability_done: bool,
+    /// Speeds of the stability scan that could not be computed.
+    pub stability_missing: usize,
+    /// The stability tab's verdict in words (empty while the scan runs).
+    pub stability_verdict: String,
     /// Root-locus sweep progress: [done, total].
     pub locus_progress: [usize; 2],
     /// Last error shown to the user, if any.

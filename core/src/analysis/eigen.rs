@@ -1,20 +1,24 @@
 //! Eigenvalues and right eigenvectors of a general real square matrix.
 //!
-//! Method: Parlett–Reinsch balancing, the real Schur form `A = Q T Qᵀ` (nalgebra's implicit
-//! double-shift QR), then every eigenvector by complex back-substitution on the quasi-triangular
-//! `T` (as LAPACK's `dtrevc` does) and the back-transformation `v = D Q y`. Cost O(n³) in all,
-//! O(n²) per eigenvector.
+//! Method: faer's real eigen-decomposition (Hessenberg reduction, multishift QR with aggressive
+//! early deflation and exceptional shifts, eigenvectors by back-substitution on the real Schur
+//! form, as LAPACK's `dgeev`). Cost O(n³). Backward stable: the eigenvalues are exact for a
+//! matrix within a few ε‖A‖ of `A`.
+//!
+//! Before, nalgebra's Parlett–Reinsch balancing and Schur iteration were used. On the Floquet
+//! monodromy matrices of the seed helicopter (30×30 and 38×38, nearly decoupled rows) the
+//! balancing scaled one coordinate by 7e66, and the Schur iteration did not converge, which left
+//! the page's stability scans empty (the tests keep those matrices). The balancing is not
+//! needed for accuracy relative to ‖A‖, which is what the tests hold the solver to.
 //!
 //! | symbol | meaning |
 //! |---|---|
 //! | λ_k | eigenvalue k (1/s for a state matrix) |
 //! | v_k | right eigenvector, unit 2-norm, largest component real and positive |
-//! | D | balancing diagonal |
 
 use super::AnalysisError;
-use nalgebra::{
-    Complex, DMatrix, DVector, linalg::Schur, linalg::balancing::balance_parlett_reinsch,
-};
+use faer::linalg::solvers::Eigen;
+use nalgebra::{Complex, DMatrix, DVector};
 
 /// A complex number in f64.
 pub type C64 = Complex<f64>;
@@ -27,9 +31,6 @@ pub struct EigenDecomposition {
     /// Right eigenvectors as columns (column k belongs to `values[k]`), unit 2-norm.
     pub vectors: DMatrix<C64>,
 }
-
-/// Maximum total QR iterations per matrix dimension before giving up.
-const MAX_ITER_PER_DIM: usize = 60;
 
 /// Checks that every entry of `m` is finite.
 pub(crate) fn check_finite(name: &'static str, m: &DMatrix<f64>) -> Result<(), AnalysisError> {
@@ -47,9 +48,17 @@ pub(crate) fn check_finite(name: &'static str, m: &DMatrix<f64>) -> Result<(), A
     Ok(())
 }
 
-/// Eigenvalues only (no eigenvectors) of a real square matrix.
+/// Eigenvalues only (no eigenvectors) of a real square matrix, complex pairs adjacent (positive
+/// imaginary part first).
 pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, AnalysisError> {
-    Ok(schur_parts(a)?.values)
+    let b = checked(a)?;
+    let n = b.nrows();
+    let mut values = b
+        .eigenvalues()
+        .map_err(|_| AnalysisError::EigenNotConverged { dim: n })?;
+    check_values(&values)?;
+    order_pairs(&mut values, |_, _| {});
+    Ok(values)
 }
 
 /// Eigenvalues and right eigenvectors of a real square matrix `a`.
@@ -57,103 +66,92 @@ pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, AnalysisError> {
 /// Returns [`AnalysisError::NonFiniteMatrix`] for a NaN or infinite entry and
 /// [`AnalysisError::EigenNotConverged`] if the QR iteration stalls.
 pub fn eigen_decomposition(a: &DMatrix<f64>) -> Result<EigenDecomposition, AnalysisError> {
-    let parts = schur_parts(a)?;
-    let n = a.nrows();
-    let t = &parts.t;
-    let q = &parts.q;
-    let tnorm = t
-        .iter()
-        .fold(0.0_f64, |m, x| m.max(x.abs()))
-        .max(f64::MIN_POSITIVE);
-    let smin = f64::EPSILON * tnorm;
-    let mut vectors = DMatrix::<C64>::zeros(n, n);
-    let mut y = DVector::<C64>::zeros(n);
-    for (k, &(bs, bsize)) in parts.block_of.iter().enumerate() {
-        let lambda = parts.values[k];
-        // The second of a complex pair (λ̄, just after λ in the same block): v̄.
-        if bsize == 2
-            && k > 0
-            && parts.block_of[k - 1] == (bs, 2)
-            && lambda.im != 0.0
-            && lambda == parts.values[k - 1].conj()
-        {
+    let b = checked(a)?;
+    let n = b.nrows();
+    let eig = Eigen::new_from_real(b.as_ref())
+        .map_err(|_| AnalysisError::EigenNotConverged { dim: n })?;
+    let s = eig.S().column_vector();
+    let u = eig.U();
+    let mut values: Vec<C64> = (0..n).map(|k| s[k]).collect();
+    check_values(&values)?;
+    let mut vectors = DMatrix::<C64>::from_fn(n, n, |r, k| u[(r, k)]);
+    order_pairs(&mut values, |i, j| vectors.swap_columns(i, j));
+    for k in 0..n {
+        normalize_phase(&mut vectors.column_mut(k));
+    }
+    // The second of a complex pair is exactly the conjugate of the first.
+    for k in 1..n {
+        if values[k].im < 0.0 && values[k] == values[k - 1].conj() {
             let prev: DVector<C64> = vectors.column(k - 1).map(|c| c.conj());
             vectors.set_column(k, &prev);
+        }
+    }
+    if vectors
+        .iter()
+        .any(|c| !c.re.is_finite() || !c.im.is_finite())
+    {
+        return Err(AnalysisError::EigenNotConverged { dim: n });
+    }
+    Ok(EigenDecomposition { values, vectors })
+}
+
+/// Checks that `a` is square and finite and returns it as a faer matrix.
+fn checked(a: &DMatrix<f64>) -> Result<faer::Mat<f64>, AnalysisError> {
+    let n = a.nrows();
+    if a.ncols() != n {
+        return Err(AnalysisError::DimensionMismatch {
+            what: "eigen-decomposition of a non-square matrix (columns)".into(),
+            expected: n,
+            got: a.ncols(),
+        });
+    }
+    check_finite("A", a)?;
+    Ok(faer::Mat::from_fn(n, n, |r, c| a[(r, c)]))
+}
+
+fn check_values(values: &[C64]) -> Result<(), AnalysisError> {
+    if values
+        .iter()
+        .any(|v| !v.re.is_finite() || !v.im.is_finite())
+    {
+        return Err(AnalysisError::EigenNotConverged { dim: values.len() });
+    }
+    Ok(())
+}
+
+/// Puts each complex-conjugate pair next to each other with the positive imaginary part first,
+/// calling `swap(i, j)` for every exchange of entries `i` and `j` (to reorder eigenvectors too).
+fn order_pairs(values: &mut [C64], mut swap: impl FnMut(usize, usize)) {
+    let n = values.len();
+    let mut k = 0;
+    while k < n {
+        let v = values[k];
+        if v.im == 0.0 {
+            k += 1;
             continue;
         }
-        y.fill(C64::new(0.0, 0.0));
-        let top = bs + bsize; // y is zero from `top` on
-        if bsize == 1 {
-            y[bs] = C64::new(1.0, 0.0);
-        } else {
-            let (a11, a12, a21, a22) = (
-                t[(bs, bs)],
-                t[(bs, bs + 1)],
-                t[(bs + 1, bs)],
-                t[(bs + 1, bs + 1)],
-            );
-            let z1 = (C64::new(a12, 0.0), lambda - a11);
-            let z2 = (lambda - a22, C64::new(a21, 0.0));
-            let (u0, u1) = if z1.0.norm_sqr() + z1.1.norm_sqr() >= z2.0.norm_sqr() + z2.1.norm_sqr()
-            {
-                z1
-            } else {
-                z2
-            };
-            y[bs] = u0;
-            y[bs + 1] = u1;
+        // Find the partner (exact conjugate from a real 2×2 block, else the nearest one).
+        let partner = (k + 1..n)
+            .filter(|&j| values[j].im.signum() == -v.im.signum())
+            .min_by(|&i, &j| {
+                (values[i] - v.conj())
+                    .norm()
+                    .total_cmp(&(values[j] - v.conj()).norm())
+            });
+        let Some(j) = partner else {
+            k += 1;
+            continue;
+        };
+        if j != k + 1 {
+            values.swap(k + 1, j);
+            swap(k + 1, j);
         }
-        // Back-substitution through the blocks above, from the bottom up.
-        let mut bi = parts.block_index[bs];
-        while bi > 0 {
-            bi -= 1;
-            let (s, size) = parts.blocks[bi];
-            let mut r0 = C64::new(0.0, 0.0);
-            let mut r1 = C64::new(0.0, 0.0);
-            for j in s + size..top {
-                r0 -= y[j] * t[(s, j)];
-                if size == 2 {
-                    r1 -= y[j] * t[(s + 1, j)];
-                }
-            }
-            if size == 1 {
-                let mut d = t[(s, s)] - lambda;
-                if d.norm() < smin {
-                    d = C64::new(smin, 0.0);
-                }
-                y[s] = r0 / d;
-            } else {
-                let m11 = t[(s, s)] - lambda;
-                let m12 = C64::new(t[(s, s + 1)], 0.0);
-                let m21 = C64::new(t[(s + 1, s)], 0.0);
-                let m22 = t[(s + 1, s + 1)] - lambda;
-                let mut det = m11 * m22 - m12 * m21;
-                if det.norm() < smin * smin.max(tnorm) {
-                    det = C64::new(smin * smin.max(tnorm), 0.0);
-                }
-                y[s] = (r0 * m22 - m12 * r1) / det;
-                y[s + 1] = (m11 * r1 - m21 * r0) / det;
-            }
-            let ymax = y.iter().fold(0.0_f64, |m, c| m.max(c.norm()));
-            if ymax > 1e100 {
-                y.unscale_mut(ymax);
-            }
+        if values[k].im < 0.0 {
+            values.swap(k, k + 1);
+            swap(k, k + 1);
         }
-        // v = D Q y, using only the nonzero part of y.
-        let mut col = vectors.column_mut(k);
-        for r in 0..n {
-            let mut acc = C64::new(0.0, 0.0);
-            for j in 0..top {
-                acc += y[j] * q[(r, j)];
-            }
-            col[r] = acc * parts.balance[r];
-        }
-        normalize_phase(&mut col);
+        k += 2;
     }
-    Ok(EigenDecomposition {
-        values: parts.values,
-        vectors,
-    })
 }
 
 /// Scales a complex vector to unit 2-norm with its largest-magnitude component real positive.
@@ -180,88 +178,6 @@ where
     for c in v.iter_mut() {
         *c *= scale;
     }
-}
-
-struct SchurParts {
-    q: DMatrix<f64>,
-    t: DMatrix<f64>,
-    balance: DVector<f64>,
-    values: Vec<C64>,
-    /// (start, size) of every diagonal block, top to bottom.
-    blocks: Vec<(usize, usize)>,
-    /// Index into `blocks` of the block starting at each row (valid at block starts).
-    block_index: Vec<usize>,
-    /// For each eigenvalue, its block (start, size).
-    block_of: Vec<(usize, usize)>,
-}
-
-fn schur_parts(a: &DMatrix<f64>) -> Result<SchurParts, AnalysisError> {
-    let n = a.nrows();
-    if a.ncols() != n {
-        return Err(AnalysisError::DimensionMismatch {
-            what: "eigen-decomposition of a non-square matrix (columns)".into(),
-            expected: n,
-            got: a.ncols(),
-        });
-    }
-    check_finite("A", a)?;
-    let mut m = a.clone();
-    let balance = if n > 2 {
-        balance_parlett_reinsch(&mut m)
-    } else {
-        DVector::from_element(n, 1.0)
-    };
-    let (q, t) = Schur::try_new(m, f64::EPSILON, MAX_ITER_PER_DIM * n.max(1))
-        .ok_or(AnalysisError::EigenNotConverged { dim: n })?
-        .unpack();
-    let mut values = Vec::with_capacity(n);
-    let mut blocks = Vec::with_capacity(n);
-    let mut block_index = vec![0; n];
-    let mut block_of = Vec::with_capacity(n);
-    let mut i = 0;
-    while i < n {
-        block_index[i] = blocks.len();
-        if i + 1 < n && t[(i + 1, i)] != 0.0 {
-            let (a11, a12, a21, a22) = (t[(i, i)], t[(i, i + 1)], t[(i + 1, i)], t[(i + 1, i + 1)]);
-            let half_tr = 0.5 * (a11 + a22);
-            let val = 0.5 * (a11 - a22);
-            let disc = a21 * a12 + val * val;
-            if disc >= 0.0 {
-                // Real pair left undecoupled by the QR sweep: two real eigenvalues in one block.
-                let s = disc.sqrt();
-                values.push(C64::new(half_tr + s, 0.0));
-                values.push(C64::new(half_tr - s, 0.0));
-            } else {
-                let w = (-disc).sqrt();
-                values.push(C64::new(half_tr, w));
-                values.push(C64::new(half_tr, -w));
-            }
-            blocks.push((i, 2));
-            block_of.push((i, 2));
-            block_of.push((i, 2));
-            i += 2;
-        } else {
-            values.push(C64::new(t[(i, i)], 0.0));
-            blocks.push((i, 1));
-            block_of.push((i, 1));
-            i += 1;
-        }
-    }
-    if values
-        .iter()
-        .any(|v| !v.re.is_finite() || !v.im.is_finite())
-    {
-        return Err(AnalysisError::EigenNotConverged { dim: n });
-    }
-    Ok(SchurParts {
-        q,
-        t,
-        balance,
-        values,
-        blocks,
-        block_index,
-        block_of,
-    })
 }
 
 #[cfg(test)]

@@ -78,7 +78,11 @@ enum Work {
     Stability {
         scenario: Box<Scenario>,
         omegas: Vec<f64>,
+        /// The next index into `omegas`.
+        next: usize,
         points: Vec<StabilityPoint>,
+        /// Speeds whose point could not be computed, rad/s, with the reason.
+        failed: Vec<(f64, String)>,
     },
 }
 
@@ -156,7 +160,9 @@ impl AnalysisTask {
             AnalysisKind::Stability { from, to, steps } => Work::Stability {
                 scenario: Box::new(scenario.clone()),
                 omegas: omega_spec(*from, *to, *steps).values().map_err(err)?,
+                next: 0,
                 points: Vec::new(),
+                failed: Vec::new(),
             },
         };
         Ok(Self { work, error: None })
@@ -192,11 +198,18 @@ impl AnalysisTask {
             Work::Stability {
                 scenario,
                 omegas,
+                next,
                 points,
+                failed,
             } => {
-                let w = omegas[points.len()];
-                let mut p = stability(scenario, &[w]).map_err(|e| e.to_string())?;
-                points.append(&mut p);
+                // A point that fails is recorded and the scan goes on: the view names the
+                // missing speeds and gives no verdict over them.
+                let w = omegas[*next];
+                *next += 1;
+                match stability(scenario, &[w]) {
+                    Ok(mut p) => points.append(&mut p),
+                    Err(e) => failed.push((w, e.to_string())),
+                }
                 Ok(())
             }
         }
@@ -212,7 +225,7 @@ impl AnalysisTask {
             Work::Campbell { rotating, fixed } => {
                 rotating.is_done() && fixed.as_ref().is_none_or(|f| f.is_done())
             }
-            Work::Stability { omegas, points, .. } => points.len() >= omegas.len(),
+            Work::Stability { omegas, next, .. } => *next >= omegas.len(),
         }
     }
 
@@ -225,7 +238,7 @@ impl AnalysisTask {
                 let (c, d) = fixed.as_ref().map_or((0, 0), |f| f.progress());
                 (a + c, b + d)
             }
-            Work::Stability { omegas, points, .. } => (points.len(), omegas.len()),
+            Work::Stability { omegas, next, .. } => (*next, omegas.len()),
         }
     }
 
@@ -257,6 +270,19 @@ impl AnalysisTask {
             Work::Stability { points, .. } => points,
             _ => &[],
         }
+    }
+
+    /// Stability speeds (rad/s) whose point could not be computed, with the reason.
+    pub fn stability_failures(&self) -> &[(f64, String)] {
+        match &self.work {
+            Work::Stability { failed, .. } => failed,
+            _ => &[],
+        }
+    }
+
+    /// Number of values the task was asked for.
+    pub fn total(&self) -> usize {
+        self.progress().1
     }
 }
 
