@@ -209,3 +209,37 @@ fn simulate_renders_a_spectrogram_png() {
     let bytes = std::fs::read(&png).expect("PNG written");
     assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
 }
+
+/// Ground resonance without lag dampers: the blades would swing through full turns about their
+/// lag hinges (about 1,960 by 600 s). The run stops when a lag angle passes ±90° and says why in
+/// words, instead of reporting success.
+#[test]
+fn a_run_that_leaves_the_physical_range_stops_and_says_why() {
+    let o = rotorlab(&[
+        "simulate",
+        "hammond-gr",
+        "--set",
+        "rotor.lag.damping=0",
+        "--set",
+        "rotor.speed.omega_set=27",
+        "--duration",
+        "600",
+        "--every",
+        "100",
+    ]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("lag angle reached") && err.contains("ground resonance"),
+        "{err}"
+    );
+    // It stops within the first minute (the growth takes seconds), and the CSV's last row is
+    // the last state inside the range.
+    let t: f64 = err
+        .split("stopped at t = ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .and_then(|v| v.parse().ok())
+        .unwrap_or_else(|| panic!("no stop time in: {err}"));
+    assert!(t > 0.0 && t < 60.0, "stopped at {t} s");
+}

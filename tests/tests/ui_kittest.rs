@@ -229,3 +229,38 @@ fn bad_link_falls_back_to_the_default_with_a_notice() {
         h.state().notices()
     );
 }
+
+/// Ground resonance with the lag dampers off: the blades would swing through full turns. The run
+/// stops when a lag angle passes ±90°, pauses, and says why in words over the 3D view (right of
+/// the side panel), as well as in the page's notice.
+#[test]
+fn a_run_past_the_physical_range_stops_with_the_reason_over_the_view() {
+    let mut h = harness(
+        "lesson=ground-resonance&preset=hammond-gr&speed=10&rotor.lag.damping=0&rotor.speed.omega_set=27",
+    );
+    h.run_steps(2);
+    if h.state().paused() {
+        h.get_by_label("Play").click();
+    }
+    // About 7 s of simulated time at 10× and 1/60 s a frame: 42 frames; allow ten times that.
+    for _ in 0..420 {
+        h.run_steps(1);
+        if h.state().last_error().is_some() {
+            break;
+        }
+    }
+    let err = h.state().last_error().expect("the run stops").to_owned();
+    assert!(
+        err.contains("lag angle reached") && err.contains("ground resonance"),
+        "{err}"
+    );
+    assert!(h.state().paused(), "a stopped run pauses");
+    let t = h.state().sim_time();
+    assert!(t > 1.0 && t < 60.0, "stopped at {t} s");
+    h.run_steps(2);
+    let over_view = h
+        .query_all_by_label_contains("ground resonance")
+        .filter_map(|n| n.accesskit_node().bounding_box())
+        .any(|b| b.x0 > 340.0 && b.y1 < 430.0);
+    assert!(over_view, "the message is drawn over the 3D view");
+}

@@ -94,6 +94,18 @@ fn the_other_tabs_match_their_snapshots() {
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
+/// A run past the physical range (ground resonance, lag dampers off): stopped, with the reason
+/// over the 3D view.
+#[test]
+fn a_stopped_run_matches_its_snapshot() {
+    let mut h = harness(
+        "lesson=ground-resonance&preset=hammond-gr&speed=10&rotor.lag.damping=0&rotor.speed.omega_set=27",
+    );
+    h.run_steps(120);
+    assert!(h.state().last_error().is_some(), "the run stopped");
+    h.snapshot("stopped-ground-resonance");
+}
+
 /// Files saved through the app's file saver.
 type Saved = std::sync::Arc<std::sync::Mutex<Vec<(String, Vec<u8>)>>>;
 

@@ -488,6 +488,32 @@ impl RotorLabApp {
             egui::FontId::proportional(12.0),
             egui::Color32::from_gray(160),
         );
+        // A run that stopped (a blow-up, or a hinge past its physical range) says why over the
+        // view it froze, not only in the top bar.
+        let stopped = self
+            .session
+            .runner()
+            .ok()
+            .and_then(|r| r.stopped().map(str::to_owned));
+        if let Some(msg) = stopped {
+            let width = (rect.width() - 32.0).clamp(120.0, 640.0);
+            let area = egui::Rect::from_min_size(
+                rect.center_top() + egui::vec2(-0.5 * width, 40.0),
+                egui::vec2(width, (rect.height() - 80.0).max(40.0)),
+            );
+            let mut child = ui.new_child(egui::UiBuilder::new().max_rect(area));
+            let r = egui::Frame::popup(child.style())
+                .fill(egui::Color32::from_rgba_unmultiplied(60, 20, 16, 235))
+                .show(&mut child, |ui| {
+                    ui.set_max_width(width - 16.0);
+                    ui.label(
+                        egui::RichText::new(msg)
+                            .color(egui::Color32::from_rgb(255, 225, 210))
+                            .size(14.0),
+                    );
+                });
+            self.note_widget("stopped-message", r.response.rect);
+        }
     }
 }
 

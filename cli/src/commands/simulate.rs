@@ -4,7 +4,7 @@
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rotorlab::models::helicopter::Simulation;
-use rotorlab::scenario::{IntegratorKind, Scenario, preset_names, preset_source};
+use rotorlab::scenario::{IntegratorKind, Scenario, preset_names, preset_source, readable};
 use rotorlab::signal::{Stft, StftConfig, Window, order_lines};
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -123,7 +123,29 @@ fn configure(args: &SimulateArgs) -> Result<Scenario, String> {
     if args.every == 0 {
         return Err("--every = 0 is outside the allowed range [1, inf)".into());
     }
+    let rows = output_rows(&s, args.every);
+    if rows > MAX_OUTPUT_ROWS {
+        let every = (s.run.duration / s.run.dt / MAX_OUTPUT_ROWS as f64).ceil();
+        return Err(format!(
+            "the run would write {} CSV rows ({} s every {} s), more than the {} allowed: \
+             use --every {every} or more, or a shorter --duration",
+            readable(rows as f64),
+            readable(s.run.duration),
+            readable(s.run.dt * args.every as f64),
+            readable(MAX_OUTPUT_ROWS as f64),
+        ));
+    }
     Ok(s)
+}
+
+/// The most CSV rows `rotorlab simulate` writes (about 1.5 GB with 40 channels), checked
+/// before the run starts.
+pub const MAX_OUTPUT_ROWS: u64 = 2_000_000;
+
+/// CSV rows of a run written every `every` steps (the initial row included).
+fn output_rows(s: &Scenario, every: usize) -> u64 {
+    let steps = (s.run.duration / s.run.dt).round();
+    (steps / every as f64).floor() as u64 + 1
 }
 
 /// Runs `rotorlab simulate`.
@@ -149,6 +171,15 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     let mut csv = csv::Writer::from_writer(sink);
     let io = |e: csv::Error| format!("writing the CSV: {e}");
     csv.write_record(&names).map_err(io)?;
+    let rows = output_rows(&scenario, args.every);
+    // About 19 characters a value (shortest round-trip decimals and a comma).
+    let estimate_mb = rows as f64 * names.len() as f64 * 19.0 / 1e6;
+    if estimate_mb > 100.0 {
+        eprintln!(
+            "writing {rows} rows × {} channels, about {estimate_mb:.0} MB of CSV",
+            names.len()
+        );
+    }
 
     let steps = (scenario.run.duration / scenario.run.dt).round() as u64;
     let bar = ProgressBar::with_draw_target(Some(steps), ProgressDrawTarget::hidden());

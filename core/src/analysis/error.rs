@@ -44,7 +44,7 @@ pub enum AnalysisError {
         dim: usize,
     },
     /// A numeric parameter of the analysis is outside its allowed range.
-    #[error("{name} = {value} is outside the allowed range {range}")]
+    #[error("{name} = {} is outside the allowed range {range}", crate::scenario::readable(*value))]
     OutOfRange {
         /// Parameter name, e.g. "steps" or "from".
         name: String,

@@ -35,6 +35,10 @@ pub struct SweepSpec {
     pub spacing: Spacing,
 }
 
+/// The most values a sweep may have (root locus, fan diagram, stability scan): checked before
+/// any value is computed or stored.
+pub const MAX_SWEEP_POINTS: usize = 10_000;
+
 impl SweepSpec {
     /// The parameter values, or a named error for no steps, non-finite ends, or log spacing
     /// with an end that is not positive.
@@ -42,6 +46,13 @@ impl SweepSpec {
         if self.steps == 0 {
             return Err(AnalysisError::EmptySweep {
                 param: self.param.clone(),
+            });
+        }
+        if self.steps > MAX_SWEEP_POINTS {
+            return Err(AnalysisError::OutOfRange {
+                name: format!("{} (number of values)", self.param),
+                value: self.steps as f64,
+                range: format!("[1, {MAX_SWEEP_POINTS}]"),
             });
         }
         for (name, v) in [("from", self.from), ("to", self.to)] {

@@ -34,7 +34,7 @@ pub use linearize::{
     BladeDof, DofInfo, Equilibrium, EquilibriumOptions, Linearizable, LinearizeOptions,
     check_state, find_equilibrium, linearize, simulate_to, state_jacobian,
 };
-pub use locus::{LocusModel, LocusPoint, LocusSweep, Spacing, SweepSpec};
+pub use locus::{LocusModel, LocusPoint, LocusSweep, MAX_SWEEP_POINTS, Spacing, SweepSpec};
 pub use mbc::{MbcDof, MbcKind, MbcTransform, mbc_label};
 pub use modes::{
     Mode, least_stable, mode_label, modes_from_eigen, modes_from_eigen_in, modes_of, participation,

@@ -100,11 +100,17 @@ pub fn operating_point(s: &Scenario, at: OperatingPoint) -> Result<Operating, An
             })
         }
         OperatingPoint::Time(t) => {
-            if !(t.is_finite() && t >= 0.0) {
+            // Reaching t takes t / dt steps: bounded like a run, before any step is taken.
+            let t_max = crate::scenario::MAX_RUN_STEPS * s.run.dt;
+            if !(t.is_finite() && (0.0..=t_max).contains(&t)) {
                 return Err(AnalysisError::OutOfRange {
                     name: "at (time)".into(),
                     value: t,
-                    range: "[0, ∞) s".into(),
+                    range: format!(
+                        "[0, {t_max:e}] s (at most {:e} steps of run.dt = {} s)",
+                        crate::scenario::MAX_RUN_STEPS,
+                        s.run.dt
+                    ),
                 });
             }
             let mut sim = Simulation::new(s).map_err(scenario_err)?;

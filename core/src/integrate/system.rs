@@ -76,8 +76,8 @@ pub enum IntegrationError {
         /// The step size that was rejected, s.
         step: f64,
     },
-    /// The system's derivative failed.
-    #[error("derivative failed at t = {time} s: {message}")]
+    /// The system's derivative failed, or the system stopped the run (a state out of its range).
+    #[error("{message} (evaluated at t = {time:.4} s)")]
     System {
         /// Time at which the derivative was evaluated, s.
         time: f64,

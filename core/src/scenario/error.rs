@@ -26,7 +26,7 @@ pub enum ScenarioError {
         message: String,
     },
     /// A number outside its documented range (NaN included).
-    #[error("`{key}` = {value} is outside the allowed range {range} {unit}")]
+    #[error("`{key}` = {} is outside the allowed range {range} {unit}", readable(*value))]
     OutOfRange {
         /// The dotted key.
         key: String,
@@ -55,4 +55,15 @@ pub enum ScenarioError {
         /// The preset names, comma-separated.
         available: String,
     },
+}
+
+/// A number as a person reads it: shortest round-trip decimal between 1e-4 and 1e6 in
+/// magnitude, scientific notation outside (so 1e300 prints as `1e300`, not 301 digits).
+pub fn readable(x: f64) -> String {
+    let a = x.abs();
+    if x == 0.0 || !x.is_finite() || (1e-4..1e6).contains(&a) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
 }

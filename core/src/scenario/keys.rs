@@ -8,6 +8,7 @@
 use super::error::ScenarioError;
 use super::presets::{preset_names, preset_source};
 use super::schema::{ResolvedBlade, Scenario};
+use super::validate::MAX_BLADES;
 use toml::Value;
 
 impl Scenario {
@@ -57,8 +58,11 @@ impl Scenario {
                     let n: usize = seg
                         .parse()
                         .map_err(|_| unknown(key, " (a blade number 1, 2, … belongs here)"))?;
-                    if n == 0 {
-                        return Err(unknown(key, " (blades are numbered from 1)"));
+                    if n == 0 || n > MAX_BLADES {
+                        return Err(unknown(
+                            key,
+                            &format!(" (blades are numbered 1 to {MAX_BLADES})"),
+                        ));
                     }
                     while a.len() < n {
                         a.push(Value::Table(toml::Table::new()));

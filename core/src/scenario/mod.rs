@@ -75,14 +75,14 @@ mod presets;
 mod schema;
 mod validate;
 
-pub use error::ScenarioError;
+pub use error::{ScenarioError, readable};
 pub use presets::{preset_names, preset_source};
 pub use schema::{
     Blade, BladeOverride, Fuselage, Gear, GearAxis, Hinge, HingeMode, Hold, HoldAxis,
     IntegratorKind, ModelKind, Mount, ResolvedBlade, Rotor, Run, Scenario, Speed, SpeedMode, Stand,
     TailRotor,
 };
-pub use validate::MAX_BLADES;
+pub use validate::{MAX_BLADES, MAX_RUN_STEPS};
 
 #[cfg(test)]
 mod tests;

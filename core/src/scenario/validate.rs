@@ -9,6 +9,10 @@ use super::schema::{
 /// Largest blade count accepted.
 pub const MAX_BLADES: usize = 12;
 
+/// Most integration steps (`run.duration / run.dt`) a run may take: about 10 minutes of the
+/// 24-DOF helicopter at 5 µs a step. Checked before any step is taken.
+pub const MAX_RUN_STEPS: f64 = 1e8;
+
 /// A closed or half-open interval with its unit, used to check and to document a key.
 struct Range {
     lo: f64,
@@ -364,6 +368,21 @@ impl Scenario {
         check("run.rtol", r.rtol, &closed(1e-14, 0.1, "–"))?;
         check("run.atol", r.atol, &closed(1e-16, 1.0, "state units"))?;
         check("run.gravity", r.gravity, &closed(0.0, 100.0, "m/s²"))?;
+        let steps = r.duration / r.dt;
+        if steps > MAX_RUN_STEPS {
+            return Err(ScenarioError::Inconsistent {
+                key: "run.duration".into(),
+                value: fmt(r.duration),
+                reason: format!(
+                    "with run.dt = {} s this is {} steps, more than the {} a run may take; \
+                     shorten the run or lengthen the step (run.duration ≤ {} s at this step)",
+                    fmt(r.dt),
+                    fmt(steps.round()),
+                    fmt(MAX_RUN_STEPS),
+                    fmt(MAX_RUN_STEPS * r.dt),
+                ),
+            });
+        }
 
         let f = &self.fuselage;
         check("fuselage.mass", f.mass, &MASS)?;

@@ -58,8 +58,11 @@
 //! the blades swing back toward 90°, where the feather axis lies on the flap axis and the mass
 //! matrix is singular. A blade with free flap, lag and feather hinges whose |ζ| reaches
 //! [`LAG_GUARD`] (85°) stops the step with a message naming the blade and the lag joint; a
-//! singular articulated inertia (any cause) stops it naming the body. The integrators then keep
-//! the last good state.
+//! singular articulated inertia (any cause) stops it naming the body. Any free flap or lag hinge
+//! whose angle reaches [`HINGE_GUARD`] (±90°) stops the step too, with a message that names
+//! the blade and says why in words (a lag motion that grew without bound on a moving hub is
+//! ground resonance): past it the run has no physical meaning. The integrators then keep the
+//! last good state.
 //!
 //! # Channels
 //! | channel | unit | meaning |
@@ -94,7 +97,7 @@ pub use labels::{
     BodyKind, BodyPose, ControllerLabel, DofLabel, JointLabel, RotorKind, TangentLabel,
 };
 pub use simulation::Simulation;
-pub use system::{Helicopter, LAG_GUARD};
+pub use system::{HINGE_GUARD, Helicopter, LAG_GUARD};
 
 #[cfg(test)]
 mod tests;

@@ -17,6 +17,11 @@ use std::f64::consts::PI;
 /// at ±90° the feather axis lies along the flap axis and the mass matrix is singular.
 pub const LAG_GUARD: f64 = 85.0 * PI / 180.0;
 
+/// Flap or lag angle (rad) past which any free hinge stops the run: beyond ±90° a blade has
+/// left every physical range (real hinges have stops well inside it), e.g. blades spinning
+/// through full turns about their lag hinges in ground resonance.
+pub const HINGE_GUARD: f64 = 90.0 * PI / 180.0;
+
 /// Wraps an angle to (−π, π].
 pub(crate) fn wrap(a: f64) -> f64 {
     let r = a.rem_euclid(2.0 * PI);
@@ -305,8 +310,10 @@ impl Helicopter {
         }
     }
 
-    /// Stops before the lag-back singularity (see [`LAG_GUARD`]).
-    fn check_lag_guard(&self, q: &[f64]) -> Result<(), SystemError> {
+    /// Stops before the lag-back singularity (see [`LAG_GUARD`]), and stops any free flap or lag
+    /// hinge that swings past [`HINGE_GUARD`]: there the run has left what the model means (a
+    /// real blade meets its stops or breaks), and the message says so in words.
+    fn check_hinge_range(&self, q: &[f64]) -> Result<(), SystemError> {
         for (i, b) in self.layout.main.blades.iter().enumerate() {
             if let (Some(lag), Some(_), Some(_)) = (b.lag, b.flap, b.feather) {
                 let zeta = q[lag.q];
@@ -325,6 +332,47 @@ impl Helicopter {
                 }
             }
         }
+        let rotors = std::iter::once(&self.layout.main).chain(self.layout.tail.as_ref());
+        for rotor in rotors {
+            let (name, key) = match rotor.kind {
+                RotorKind::Main => ("main", "rotor"),
+                RotorKind::Tail => ("tail", "tail_rotor"),
+            };
+            for (i, b) in rotor.blades.iter().enumerate() {
+                for (dof, motion) in [(b.lag, "lag"), (b.flap, "flap")] {
+                    let Some(dof) = dof else { continue };
+                    let angle = q[dof.q];
+                    if angle.abs() < HINGE_GUARD {
+                        continue;
+                    }
+                    let cause = match (motion, self.mount) {
+                        ("lag", Mount::Fixed) => format!(
+                            "too little lag damping or stiffness for the drive torque \
+                             ({key}.lag.damping, {key}.lag.stiffness)"
+                        ),
+                        ("lag", _) => format!(
+                            "on a hub that can move, this is ground resonance: the lag motion \
+                             and the hub motion feed each other, and the lag dampers \
+                             ({key}.lag.damping) or the support dampers are too weak to stop \
+                             it (see the Stability tab)"
+                        ),
+                        _ => format!(
+                            "too little flap stiffness or damping for this load \
+                             ({key}.flap.stiffness, {key}.flap.damping)"
+                        ),
+                    };
+                    return Err(SystemError(format!(
+                        "blade {} of the {name} rotor: the {motion} angle reached {:.0}°, beyond \
+                         the ±{:.0}° any real hinge allows (a real blade meets its stops or \
+                         breaks first), so the run stops here. The {motion} motion grew \
+                         without bound: {cause}",
+                        i + 1,
+                        angle.to_degrees(),
+                        HINGE_GUARD.to_degrees(),
+                    )));
+                }
+            }
+        }
         Ok(())
     }
 
@@ -337,7 +385,7 @@ impl Helicopter {
         dx: &mut [f64],
         tangent: bool,
     ) -> Result<(), SystemError> {
-        self.check_lag_guard(&x[..self.model.nq()])?;
+        self.check_hinge_range(&x[..self.model.nq()])?;
         self.evaluate_unguarded(t, x, dx, tangent)
     }
 
