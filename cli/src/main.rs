@@ -22,9 +22,14 @@ enum Command {
     /// Spectrogram (STFT), order lines and order tracking of one channel of a run CSV.
     Spectrogram(commands::spectrogram::SpectrogramArgs),
     /// Prints a built-in preset's TOML.
+    /// The output starts with `extends = "PRESET"`, so saved to a file it is a scenario file
+    /// that builds on the preset; `--full` prints every key instead (a complete scenario).
     Show {
         /// Preset name (see `rotorlab presets`).
         preset: String,
+        /// Print the complete scenario, every key with its value (no comments, no `extends`).
+        #[arg(long)]
+        full: bool,
     },
     /// Runs a scenario (file or preset) and writes its channels as CSV.
     Simulate(commands::simulate::SimulateArgs),
@@ -52,7 +57,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Presets => commands::presets::run(),
         Command::Spectrogram(args) => commands::spectrogram::run(&args),
-        Command::Show { preset } => commands::show::run(&preset),
+        Command::Show { preset, full } => commands::show::run(&preset, full),
         Command::Simulate(args) => commands::simulate::run(&args),
         Command::Channels { scenario } => commands::simulate::run_channels(&scenario),
         Command::Linearize(args) => commands::linearize::run(&args),

@@ -117,3 +117,65 @@ fn large_numbers_print_readably() {
         "{err}"
     );
 }
+
+#[test]
+fn negative_durations_and_odd_numbers_get_range_errors() {
+    let err = refused(&["simulate", "seed-spinup", "--duration", "-1"]);
+    assert!(
+        err.contains("run.duration") && err.contains("outside the allowed range"),
+        "{err}"
+    );
+    let err = refused(&["simulate", "seed-spinup", "--set", "rotor.blade.mass=1e400"]);
+    assert!(
+        err.contains("rotor.blade.mass") && err.contains("inf"),
+        "{err}"
+    );
+    let err = refused(&["simulate", "seed-spinup", "--set", "rotor.blade.mass=NaN"]);
+    assert!(
+        err.contains("NaN is outside") && !err.contains("invalid type"),
+        "{err}"
+    );
+    // The tail rotor's own speed law is unused (it follows the main rotor), but never holds NaN.
+    for key in ["omega0", "alpha", "omega_set"] {
+        let set = format!("tail_rotor.speed.{key}=NaN");
+        let err = refused(&["simulate", "seed-spinup", "--set", &set]);
+        assert!(err.contains(&format!("tail_rotor.speed.{key}")), "{err}");
+    }
+}
+
+#[test]
+fn a_comment_in_a_value_is_refused_not_dropped() {
+    let err = refused(&["simulate", "seed-spinup", "--set", "rotor.blade.mass=1 # c"]);
+    assert!(
+        err.contains("rotor.blade.mass") && err.contains("comment"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_huge_key_gives_a_short_error() {
+    let key = format!("rotor.{}=1", "x".repeat(100_000));
+    let err = refused(&["simulate", "seed-spinup", "--set", &key]);
+    assert!(err.len() < 2_000, "{} bytes of error", err.len());
+    assert!(err.contains("bytes)"), "{err}");
+}
+
+#[test]
+fn a_spectrogram_into_a_missing_folder_fails_before_the_run() {
+    let err = refused(&[
+        "simulate",
+        "seed-spinup",
+        "--duration",
+        "1e5",
+        "--dt",
+        "0.1",
+        "--spectrogram",
+        "acc_pt_y",
+        "--png",
+        "/nonexistent-rotorlab/s.png",
+    ]);
+    assert!(
+        err.contains("--png") && err.contains("does not exist"),
+        "{err}"
+    );
+}

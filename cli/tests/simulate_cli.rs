@@ -40,9 +40,10 @@ fn show_prints_the_preset_toml() {
     assert!(o.status.success(), "{}", stderr(&o));
     let text = stdout(&o);
     assert!(text.contains("mass_x = 8026.6"), "{text}");
-    assert_eq!(
-        text,
-        rotorlab::scenario::preset_source("hammond-gr").expect("preset")
+    let src = rotorlab::scenario::preset_source("hammond-gr").expect("preset");
+    assert!(
+        text.contains("\nextends = \"hammond-gr\"\n") && text.ends_with(src),
+        "{text}"
     );
     let o = rotorlab(&["show", "no-such-preset"]);
     assert!(!o.status.success());
@@ -242,4 +243,64 @@ fn a_run_that_leaves_the_physical_range_stops_and_says_why() {
         .and_then(|v| v.parse().ok())
         .unwrap_or_else(|| panic!("no stop time in: {err}"));
     assert!(t > 0.0 && t < 60.0, "stopped at {t} s");
+}
+
+/// A step far too large for a stiff flap spring: the run stops, and the CSV holds only whole,
+/// finite rows (no NaN cells, no half row), time included.
+#[test]
+fn a_blown_up_run_leaves_only_finite_whole_rows() {
+    let dir = std::env::temp_dir().join("rotorlab-blowup-csv");
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("n.csv");
+    let o = rotorlab(&[
+        "simulate",
+        "balanced",
+        "--set",
+        "rotor.flap.stiffness=1e8",
+        "--dt",
+        "0.1",
+        "--duration",
+        "5",
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    let width = lines.next().unwrap().split(',').count();
+    for (i, line) in lines.enumerate() {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(cells.len(), width, "row {i} is whole");
+        for c in cells {
+            let v: f64 = c.parse().unwrap_or_else(|_| panic!("row {i}: `{c}`"));
+            assert!(v.is_finite(), "row {i}: {c}");
+        }
+    }
+}
+
+/// `rotorlab simulate … | head -1` ends quietly with success, as the other commands do.
+#[test]
+fn a_closed_pipe_ends_a_simulation_quietly() {
+    use std::io::Read as _;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rotorlab"))
+        .args(["simulate", "seed-spinup", "--duration", "20"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = [0u8; 64];
+    child
+        .stdout
+        .as_mut()
+        .unwrap()
+        .read_exact(&mut first)
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(
+        !err.contains("Broken pipe") && !err.contains("panicked"),
+        "{err}"
+    );
 }

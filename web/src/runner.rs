@@ -177,8 +177,13 @@ impl SimRunner {
             return false;
         }
         if let Err(e) = self.sim.step() {
+            let cause = self
+                .sim
+                .step_size_cause()
+                .map(|c| format!(" Likely cause: {c}."))
+                .unwrap_or_default();
             self.stopped = Some(format!(
-                "The simulation stopped: {e}. The state shown is the last good one; change a parameter or reset."
+                "The simulation stopped: {e}.{cause} The state shown is the last good one; change a parameter or reset."
             ));
             return false;
         }

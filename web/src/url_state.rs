@@ -188,4 +188,18 @@ mod tests {
             vec![("rotor.speed.omega_set".to_owned(), "30".to_owned())]
         );
     }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(128))]
+
+        /// Any fragment parses (with messages), never panics, and what it parses to writes a
+        /// fragment that parses back to the same state.
+        #[test]
+        fn any_fragment_parses_and_round_trips(f in "\\PC{0,200}") {
+            let (state, _) = parse(&f);
+            let (back, problems) = parse(&state.to_fragment());
+            proptest::prop_assert!(problems.is_empty(), "{:?}", problems);
+            proptest::prop_assert_eq!(back, state);
+        }
+    }
 }

@@ -1,5 +1,7 @@
 //! `rotorlab campbell`: fan (Campbell) data, modal frequencies against rotor speed in the
-//! rotating (blade) and fixed (multi-blade) frames, with the k/rev lines, as JSON or CSV.
+//! rotating frame (blade frequencies of the multi-blade modes, as the page's fan diagram shows
+//! them) and the fixed (multi-blade) frame, with the k/rev lines, as JSON or CSV. The same
+//! sweeps as the page's fan diagram (`rotorlab::analysis::campbell_sweeps`).
 
 use super::linearize::{parse_at, scenario_with_sets};
 use clap::Args;

@@ -5,7 +5,7 @@
 use super::simulate::load_scenario;
 use clap::{Args, ValueEnum};
 use rotorlab::analysis::{Frame, OperatingPoint, linearize_scenario};
-use rotorlab::scenario::Scenario;
+use rotorlab::scenario::{Scenario, clip};
 use std::path::PathBuf;
 
 /// Loads a scenario (file or preset) and applies `--set KEY=VALUE` overrides, naming the bad one.
@@ -14,9 +14,9 @@ pub fn scenario_with_sets(arg: &str, sets: &[String]) -> Result<Scenario, String
     for kv in sets {
         let (k, v) = kv
             .split_once('=')
-            .ok_or_else(|| format!("--set {kv}: expected KEY=VALUE"))?;
+            .ok_or_else(|| format!("--set {}: expected KEY=VALUE", clip(kv)))?;
         s.set(k.trim(), v.trim())
-            .map_err(|e| format!("--set {kv}: {e}"))?;
+            .map_err(|e| format!("--set {}: {e}", clip(kv)))?;
     }
     s.validate().map_err(|e| e.to_string())?;
     Ok(s)

@@ -4,7 +4,7 @@
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rotorlab::models::helicopter::Simulation;
-use rotorlab::scenario::{IntegratorKind, Scenario, preset_names, preset_source, readable};
+use rotorlab::scenario::{IntegratorKind, Scenario, clip, preset_names, preset_source, readable};
 use rotorlab::signal::{Stft, StftConfig, Window, order_lines};
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -56,10 +56,10 @@ pub struct SimulateArgs {
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
     /// Simulated time, s (overrides run.duration).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub duration: Option<f64>,
     /// Step or output interval, s (overrides run.dt).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub dt: Option<f64>,
     /// Integrator (overrides run.integrator).
     #[arg(long, value_enum)]
@@ -86,7 +86,7 @@ pub fn load_scenario(arg: &str) -> Result<Scenario, String> {
     let path = Path::new(arg);
     if path.is_file() {
         let src = std::fs::read_to_string(path).map_err(|e| format!("{arg}: {e}"))?;
-        return Scenario::from_toml(&src).map_err(|e| format!("{arg}: {e}"));
+        return Scenario::from_file_toml(&src).map_err(|e| format!("{arg}: {e}"));
     }
     if preset_source(arg).is_some() {
         return Scenario::preset(arg).map_err(|e| e.to_string());
@@ -103,9 +103,9 @@ fn configure(args: &SimulateArgs) -> Result<Scenario, String> {
     for kv in &args.set {
         let (key, value) = kv
             .split_once('=')
-            .ok_or_else(|| format!("--set {kv}: expected KEY=VALUE"))?;
+            .ok_or_else(|| format!("--set {}: expected KEY=VALUE", clip(kv)))?;
         s.set(key.trim(), value.trim())
-            .map_err(|e| format!("--set {kv}: {e}"))?;
+            .map_err(|e| format!("--set {}: {e}", clip(kv)))?;
     }
     if let Some(d) = args.duration {
         s.run.duration = d;
@@ -162,6 +162,9 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         })?),
         None => None,
     };
+    if let Some(png) = &args.png {
+        check_writable_dir(png, "--png")?;
+    }
     let sink: Box<dyn Write> = match &args.out {
         Some(p) => Box::new(BufWriter::new(
             File::create(p).map_err(|e| format!("{}: {e}", p.display()))?,
@@ -169,7 +172,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         None => Box::new(BufWriter::new(std::io::stdout())),
     };
     let mut csv = csv::Writer::from_writer(sink);
-    let io = |e: csv::Error| format!("writing the CSV: {e}");
+    let io = csv_error;
     csv.write_record(&names).map_err(io)?;
     let rows = output_rows(&scenario, args.every);
     // About 19 characters a value (shortest round-trip decimals and a comma).
@@ -195,7 +198,17 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     let mut speeds: Vec<f64> = Vec::new();
     let mut write_row =
         |sim: &mut Simulation, csv: &mut csv::Writer<Box<dyn Write>>| -> Result<(), String> {
-            sim.sample(&mut buf);
+            // A row is written whole and finite, or not at all.
+            let time = sim.time();
+            sim.try_sample(&mut buf)
+                .map_err(|e| format!("the channels cannot be evaluated at t = {time:.4} s: {e}"))?;
+            if let Some(i) = buf.iter().position(|v| !v.is_finite()) {
+                return Err(format!(
+                    "channel `{}` is {} at t = {time:.4} s: the run has left its physical \
+                     meaning; the CSV ends at the row before",
+                    names[i], buf[i]
+                ));
+            }
             record.clear();
             record.extend(buf.iter().map(|v| v.to_string()));
             csv.write_record(&record).map_err(io)?;
@@ -209,14 +222,30 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     let mut failure = None;
     for k in 1..=steps {
         if let Err(e) = sim.step() {
-            failure = Some(format!(
+            let mut message = format!(
                 "the simulation stopped at t = {:.4} s (the CSV holds the run up to there): {e}",
                 sim.time()
-            ));
+            );
+            if let Some(cause) = sim.step_size_cause() {
+                message += &format!(". Likely cause: {cause}");
+            }
+            failure = Some(message);
             break;
         }
         if k % args.every as u64 == 0 {
-            write_row(&mut sim, &mut csv)?;
+            match write_row(&mut sim, &mut csv) {
+                Ok(()) => {}
+                Err(e) if e == crate::output::STDOUT_CLOSED => return Err(e),
+                Err(e) if e.starts_with("writing the CSV") => return Err(e),
+                Err(e) => {
+                    let mut message = format!("the simulation stopped: {e}");
+                    if let Some(cause) = sim.step_size_cause() {
+                        message += &format!(". Likely cause: {cause}");
+                    }
+                    failure = Some(message);
+                    break;
+                }
+            }
         }
         if k % 200 == 0 {
             if !shown && started.elapsed() > Duration::from_secs(1) {
@@ -228,7 +257,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         }
     }
     bar.finish_and_clear();
-    csv.flush().map_err(|e| format!("writing the CSV: {e}"))?;
+    csv.flush().map_err(|e| csv_error(e.into()))?;
     drop(csv);
     if let Some(message) = failure {
         return Err(message);
@@ -256,6 +285,33 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
             scenario.rotor.blade_count,
             png,
         )?;
+    }
+    Ok(())
+}
+
+/// A CSV error in words; a closed pipe (`| head`) is [`crate::output::STDOUT_CLOSED`], which
+/// ends the command quietly.
+fn csv_error(e: csv::Error) -> String {
+    match e.kind() {
+        csv::ErrorKind::Io(io) if io.kind() == std::io::ErrorKind::BrokenPipe => {
+            crate::output::STDOUT_CLOSED.to_owned()
+        }
+        _ => format!("writing the CSV: {e}"),
+    }
+}
+
+/// Checks, before the run, that the folder of `path` exists (named after the flag `flag`).
+fn check_writable_dir(path: &Path, flag: &str) -> Result<(), String> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    if !dir.is_dir() {
+        return Err(format!(
+            "{flag} {}: the folder {} does not exist",
+            path.display(),
+            dir.display()
+        ));
     }
     Ok(())
 }

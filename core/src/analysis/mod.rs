@@ -23,6 +23,7 @@ mod locus;
 mod mbc;
 mod modes;
 mod scenario;
+mod step_limit;
 
 pub use assignment::min_cost_assignment;
 pub use eigen::{C64, EigenDecomposition, eigen_decomposition, eigenvalues};
@@ -41,10 +42,11 @@ pub use modes::{
     pattern_name,
 };
 pub use scenario::{
-    CampbellData, Frame, ModesReport, OMEGA_KEY, Operating, OperatingPoint, StabilityPoint,
-    apply_settings, campbell, linearize_scenario, operating_point, parse_range, scenario_floquet,
-    scenario_locus, scenario_modes, stability,
+    CampbellData, Frame, LocusSweepBox, ModesReport, OMEGA_KEY, Operating, OperatingPoint,
+    SliceableSweep, StabilityPoint, apply_settings, campbell, campbell_sweeps, linearize_scenario,
+    operating_point, parse_range, scenario_floquet, scenario_locus, scenario_modes, stability,
 };
+pub use step_limit::{RK4_STABLE_STEP_TIMES_RATE, StepLimit, explain_stop, step_limit};
 
 #[cfg(test)]
 mod floquet_tests;

@@ -317,15 +317,70 @@ fn constant_speed(s: &Scenario) -> Result<Scenario, AnalysisError> {
     Ok(sc)
 }
 
-/// Campbell data of `s` at the rotor speeds `omegas` (rad/s), the rotor held at constant speed.
+/// The two sliceable sweeps of a fan (Campbell) diagram over rotor speed, the rotor held at
+/// constant speed: the rotating frame as blade frequencies of the multi-blade modes
+/// ([`Frame::RotatingFromMultiBlade`]: exact real parts when the hub moves, cyclic modes at
+/// |ω_f − hΩ|), and the fixed frame in multi-blade coordinates (None below 3 blades). The page's
+/// fan diagram and `rotorlab campbell` both run these, so they give the same numbers.
+pub fn campbell_sweeps(
+    s: &Scenario,
+    spec: SweepSpec,
+    at: OperatingPoint,
+) -> Result<(LocusSweepBox, Option<LocusSweepBox>), AnalysisError> {
+    let sc = constant_speed(s)?;
+    let heli = Helicopter::new(&sc).map_err(scenario_err)?;
+    let nb = blade_count(&heli, RotorKind::Main);
+    let rotating: LocusSweepBox = Box::new(scenario_locus(
+        &sc,
+        spec.clone(),
+        at,
+        Frame::RotatingFromMultiBlade,
+    )?);
+    let fixed: Option<LocusSweepBox> = if nb >= 3 {
+        Some(Box::new(scenario_locus(&sc, spec, at, Frame::MultiBlade)?))
+    } else {
+        None
+    };
+    Ok((rotating, fixed))
+}
+
+/// A root-locus sweep with its closure type erased, so that front ends can hold and slice it.
+pub type LocusSweepBox = Box<dyn SliceableSweep>;
+
+/// What a front end needs of a running sweep: one value per [`SliceableSweep::step`].
+pub trait SliceableSweep {
+    /// Computes the next parameter value.
+    fn step(&mut self) -> Result<(), AnalysisError>;
+    /// Whether every value is computed.
+    fn is_done(&self) -> bool;
+    /// (values done, values in all).
+    fn progress(&self) -> (usize, usize);
+    /// The points computed so far.
+    fn points(&self) -> &[LocusPoint];
+}
+
+impl<F: FnMut(f64) -> Result<super::LocusModel, AnalysisError>> SliceableSweep for LocusSweep<F> {
+    fn step(&mut self) -> Result<(), AnalysisError> {
+        LocusSweep::step(self).map(|_| ())
+    }
+    fn is_done(&self) -> bool {
+        LocusSweep::is_done(self)
+    }
+    fn progress(&self) -> (usize, usize) {
+        LocusSweep::progress(self)
+    }
+    fn points(&self) -> &[LocusPoint] {
+        LocusSweep::points(self)
+    }
+}
+
+/// Campbell data of `s` at the rotor speeds `omegas` (rad/s), the rotor held at constant speed
+/// (the sweeps of [`campbell_sweeps`], run to the end).
 pub fn campbell(
     s: &Scenario,
     omegas: &[f64],
     at: OperatingPoint,
 ) -> Result<CampbellData, AnalysisError> {
-    let sc = constant_speed(s)?;
-    let heli = Helicopter::new(&sc).map_err(scenario_err)?;
-    let nb = blade_count(&heli, RotorKind::Main);
     let (from, to) = match (omegas.first(), omegas.last()) {
         (Some(a), Some(b)) => (*a, *b),
         _ => {
@@ -341,11 +396,18 @@ pub fn campbell(
         steps: omegas.len(),
         spacing: super::Spacing::Linear,
     };
-    let rotating = scenario_locus(&sc, spec.clone(), at, Frame::Rotating)?.run()?;
-    let fixed = if nb >= 3 {
-        scenario_locus(&sc, spec, at, Frame::MultiBlade)?.run()?
-    } else {
-        Vec::new()
+    let nb = s.rotor.blade_count;
+    let (mut rotating, fixed) = campbell_sweeps(s, spec, at)?;
+    let run = |sw: &mut LocusSweepBox| -> Result<Vec<LocusPoint>, AnalysisError> {
+        while !sw.is_done() {
+            sw.step()?;
+        }
+        Ok(sw.points().to_vec())
+    };
+    let rotating = run(&mut rotating)?;
+    let fixed = match fixed {
+        Some(mut f) => run(&mut f)?,
+        None => Vec::new(),
     };
     Ok(CampbellData {
         per_rev_lines: (1..=nb + 1).collect(),

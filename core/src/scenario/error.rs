@@ -47,6 +47,18 @@ pub enum ScenarioError {
         /// What is wrong and how to fix it.
         reason: String,
     },
+    /// A scenario file that neither builds on a preset nor gives every key.
+    #[error(
+        "the scenario file leaves out {count} key(s) ({missing}) and does not say what it builds on: \
+         start it with `extends = \"PRESET\"` to change a preset (see `rotorlab presets`), or give \
+         every key (`rotorlab show --full PRESET` prints a complete scenario)"
+    )]
+    Incomplete {
+        /// The first missing keys, comma-separated.
+        missing: String,
+        /// How many keys are missing.
+        count: usize,
+    },
     /// A preset name that does not exist.
     #[error("unknown preset `{name}`; the presets are: {available}")]
     UnknownPreset {

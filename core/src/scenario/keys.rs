@@ -19,6 +19,54 @@ impl Scenario {
         Ok(scenario)
     }
 
+    /// Reads a scenario file. A file either builds on a preset, with `extends = "NAME"` at the
+    /// top (its values replace the preset's, tables merged key by key, arrays replaced whole), or
+    /// is complete: it gives every key of the schema, as `rotorlab show` prints. A file that is
+    /// neither (an empty file, a file cut short) is refused with the missing keys named, so it
+    /// never silently becomes another scenario. ([`Scenario::from_toml`] fills gaps with the
+    /// defaults; it is for code that means that.)
+    pub fn from_file_toml(src: &str) -> Result<Scenario, ScenarioError> {
+        let mut table: toml::Table =
+            toml::from_str(src).map_err(|e| classify_parse_error(src, &e))?;
+        match table.remove("extends") {
+            Some(Value::String(name)) => {
+                let preset = Scenario::preset(&name)?;
+                let mut tree = match Value::try_from(&preset) {
+                    Ok(Value::Table(t)) => t,
+                    _ => unreachable!("a Scenario serializes to a TOML table"),
+                };
+                merge(&mut tree, table);
+                Scenario::from_toml(&toml::to_string(&tree).map_err(|e| ScenarioError::Syntax {
+                    message: e.to_string(),
+                })?)
+            }
+            Some(other) => Err(ScenarioError::WrongType {
+                key: "extends".into(),
+                message: format!("`{other}` is not a preset name in quotes"),
+            }),
+            None => {
+                let full = match Value::try_from(Scenario::default()) {
+                    Ok(Value::Table(t)) => t,
+                    _ => unreachable!("a Scenario serializes to a TOML table"),
+                };
+                let mut missing = Vec::new();
+                missing_keys(&full, &table, "", &mut missing);
+                if !missing.is_empty() {
+                    let count = missing.len();
+                    let mut list = missing[..count.min(6)].join(", ");
+                    if count > 6 {
+                        list += ", …";
+                    }
+                    return Err(ScenarioError::Incomplete {
+                        missing: list,
+                        count,
+                    });
+                }
+                Scenario::from_toml(src)
+            }
+        }
+    }
+
     /// The scenario as TOML (every field, defaults included), which [`Scenario::from_toml`] reads back.
     pub fn to_toml(&self) -> String {
         toml::to_string(self).expect("a Scenario is plain tables of numbers, strings and booleans")
@@ -37,7 +85,10 @@ impl Scenario {
     /// `"fixed"` or a bare word such as `fixed`). Checks that the key exists and that the value
     /// has the right type; ranges are checked by [`Scenario::validate`].
     pub fn set(&mut self, key: &str, value: &str) -> Result<(), ScenarioError> {
-        let new_value = parse_value(value);
+        let new_value = parse_value(value).map_err(|message| ScenarioError::WrongType {
+            key: key.to_string(),
+            message,
+        })?;
         let mut tree = Value::try_from(&*self).expect("a Scenario serializes to a TOML table");
         let path: Vec<&str> = key.split('.').collect();
         if path.iter().any(|p| p.is_empty()) {
@@ -82,8 +133,8 @@ impl Scenario {
                 unknown(key, &format!(" ({msg})"))
             } else {
                 ScenarioError::WrongType {
-                    key: key.to_string(),
-                    message: format!("`{value}`: {msg}"),
+                    key: clip(key),
+                    message: format!("`{}`: {msg}", clip(value)),
                 }
             }
         })?;
@@ -157,19 +208,76 @@ fn blade_field(b: &ResolvedBlade, field: &str) -> Option<f64> {
     })
 }
 
-fn unknown(key: &str, hint: &str) -> ScenarioError {
-    ScenarioError::UnknownKey {
-        key: key.to_string(),
-        hint: hint.to_string(),
+/// `over` merged into `base`: tables key by key, every other value (arrays included) replaced.
+fn merge(base: &mut toml::Table, over: toml::Table) {
+    for (k, v) in over {
+        match (base.get_mut(&k), v) {
+            (Some(Value::Table(b)), Value::Table(o)) => merge(b, o),
+            (_, v) => {
+                base.insert(k, v);
+            }
+        }
     }
 }
 
-/// TOML text of one value; a bare word that is not TOML is taken as a string.
-fn parse_value(text: &str) -> Value {
-    toml::from_str::<toml::Table>(&format!("v = {text}"))
+/// Dotted keys of `full` that `given` lacks (a missing table is named once, as `table.*`).
+/// Arrays (the per-blade override lists) may be left out: absent means no overrides.
+fn missing_keys(full: &toml::Table, given: &toml::Table, prefix: &str, out: &mut Vec<String>) {
+    for (k, v) in full {
+        let key = format!("{prefix}{k}");
+        match (v, given.get(k)) {
+            (Value::Table(f), Some(Value::Table(g))) => {
+                missing_keys(f, g, &format!("{key}."), out);
+            }
+            (Value::Table(_), None) => out.push(format!("{key}.*")),
+            (Value::Array(_), None) => {}
+            (_, None) => out.push(key),
+            _ => {}
+        }
+    }
+}
+
+fn unknown(key: &str, hint: &str) -> ScenarioError {
+    ScenarioError::UnknownKey {
+        key: clip(key),
+        hint: clip_to(hint, 600),
+    }
+}
+
+/// TOML text of one value; a number TOML cannot hold (`1e400`, `NaN`) is read as the f64 it
+/// names, so the range check reports it; a bare word that is not TOML is taken as a string. A `#`
+/// outside a quoted string is refused: in TOML it would start a comment and drop the rest.
+fn parse_value(text: &str) -> Result<Value, String> {
+    let trimmed = text.trim();
+    if trimmed.contains('#') && !(trimmed.starts_with('"') || trimmed.starts_with('\'')) {
+        return Err(format!(
+            "`{}`: `#` would start a comment and drop the rest of the value; give the value alone",
+            clip(trimmed)
+        ));
+    }
+    if let Some(v) = toml::from_str::<toml::Table>(&format!("v = {text}"))
         .ok()
         .and_then(|mut t| t.remove("v"))
-        .unwrap_or_else(|| Value::String(text.to_string()))
+    {
+        return Ok(v);
+    }
+    if let Ok(x) = trimmed.parse::<f64>() {
+        return Ok(Value::Float(x));
+    }
+    Ok(Value::String(text.to_string()))
+}
+
+/// At most 80 characters of a key or value, for messages (a 10 MB key gives a short error).
+pub fn clip(text: &str) -> String {
+    clip_to(text, 80)
+}
+
+/// At most `n` characters of `text`, with its length when cut.
+fn clip_to(text: &str, n: usize) -> String {
+    match text.char_indices().nth(n) {
+        Some((i, _)) => format!("{}… ({} bytes)", &text[..i], text.len()),
+        None => text.to_string(),
+    }
 }
 
 /// Turns a TOML deserialization error into an error naming the dotted key it happened at.

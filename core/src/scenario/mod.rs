@@ -71,6 +71,7 @@
 
 mod error;
 mod keys;
+pub use keys::clip;
 mod presets;
 mod schema;
 mod validate;

@@ -203,3 +203,44 @@ fn unknown_preset_lists_the_presets() {
     let e = Scenario::preset("nope").expect_err("no such preset");
     assert!(e.to_string().contains("seed-spinup"));
 }
+
+/// A preset's complete TOML cut after any line is refused (keys missing): it never silently
+/// becomes another scenario. The whole text reads back exactly.
+#[test]
+fn a_file_cut_short_is_refused_not_filled_with_defaults() {
+    for name in preset_names() {
+        let full = Scenario::preset(name).unwrap();
+        let text = full.to_toml();
+        assert_eq!(Scenario::from_file_toml(&text).unwrap(), full, "{name}");
+        let lines: Vec<&str> = text.lines().collect();
+        let mut refused = 0;
+        for n in 0..lines.len() {
+            let cut: String = lines[..n].iter().map(|l| format!("{l}\n")).collect();
+            match Scenario::from_file_toml(&cut) {
+                Err(_) => refused += 1,
+                Ok(s) => assert_eq!(
+                    s, full,
+                    "{name}: the first {n} lines built another scenario"
+                ),
+            }
+        }
+        assert!(refused > 0, "{name}");
+    }
+}
+
+#[test]
+fn a_file_extending_a_preset_changes_only_what_it_says() {
+    let s = Scenario::from_file_toml("extends = \"hammond-gr\"\n[rotor.lag]\ndamping = 800.0\n")
+        .unwrap();
+    let mut want = Scenario::preset("hammond-gr").unwrap();
+    want.rotor.lag.damping = 800.0;
+    assert_eq!(s, want);
+    assert!(matches!(
+        Scenario::from_file_toml(""),
+        Err(ScenarioError::Incomplete { .. })
+    ));
+    assert!(matches!(
+        Scenario::from_file_toml("extends = 3"),
+        Err(ScenarioError::WrongType { .. })
+    ));
+}

@@ -152,24 +152,25 @@ fn check_stops(
     Ok(())
 }
 
-fn check_speed(key: &str, s: &Speed, ramp: bool) -> Result<(), ScenarioError> {
-    if ramp {
-        check(
-            &format!("{key}.omega0"),
-            s.omega0,
-            &closed(-500.0, 500.0, "rad/s"),
-        )?;
-        check(
-            &format!("{key}.alpha"),
-            s.alpha,
-            &closed(-100.0, 100.0, "rad/s²"),
-        )?;
-        check(
-            &format!("{key}.omega_set"),
-            s.omega_set,
-            &closed(-500.0, 500.0, "rad/s"),
-        )?;
-    }
+/// Checks a rotor's speed law; `omega_max` (rad/s) bounds its speeds. The tail rotor follows the
+/// main rotor through its gearing, so its own ramp is unused, but its numbers are still checked:
+/// a NaN or 1e300 is never kept in a scenario (or its link).
+fn check_speed(key: &str, s: &Speed, omega_max: f64) -> Result<(), ScenarioError> {
+    check(
+        &format!("{key}.omega0"),
+        s.omega0,
+        &closed(-omega_max, omega_max, "rad/s"),
+    )?;
+    check(
+        &format!("{key}.alpha"),
+        s.alpha,
+        &closed(-100.0, 100.0, "rad/s²"),
+    )?;
+    check(
+        &format!("{key}.omega_set"),
+        s.omega_set,
+        &closed(-omega_max, omega_max, "rad/s"),
+    )?;
     check(&format!("{key}.kp"), s.kp, &closed(0.0, 1e10, "N·m·s/rad"))?;
     check(&format!("{key}.ki"), s.ki, &closed(0.0, 1e10, "N·m/rad"))?;
     check(&format!("{key}.kd"), s.kd, &closed(0.0, 1e10, "N·m·s²/rad"))?;
@@ -459,7 +460,7 @@ impl Scenario {
         check_hinge("rotor.feather", &m.feather)?;
         check("rotor.collective", m.collective, &PITCH)?;
         check("rotor.delta3", m.delta3, &closed(-1.2, 1.2, "rad"))?;
-        check_speed("rotor.speed", &m.speed, true)?;
+        check_speed("rotor.speed", &m.speed, 500.0)?;
         if m.feather.mode == HingeMode::Free && m.feather.stiffness == 0.0 {
             return Err(inconsistent(
                 "rotor.feather.stiffness",
@@ -473,6 +474,8 @@ impl Scenario {
         })?;
 
         let t = &self.tail_rotor;
+        // Checked with the tail rotor off too, so that no NaN or 1e300 stays in a link.
+        check_speed("tail_rotor.speed", &t.speed, 2000.0)?;
         if t.enabled {
             check("tail_rotor.gearing", t.gearing, &positive(50.0, "–"))?;
             check("tail_rotor.x", t.x, &POSITION)?;
@@ -490,7 +493,6 @@ impl Scenario {
             check_hinge("tail_rotor.feather", &t.feather)?;
             check("tail_rotor.collective", t.collective, &PITCH)?;
             check("tail_rotor.delta3", t.delta3, &closed(-1.2, 1.2, "rad"))?;
-            check_speed("tail_rotor.speed", &t.speed, false)?;
             if t.feather.mode == HingeMode::Free && t.feather.stiffness == 0.0 {
                 return Err(inconsistent(
                     "tail_rotor.feather.stiffness",

@@ -3,8 +3,8 @@
 //! its progress and keeps what it has computed so far.
 
 use rotorlab::analysis::{
-    Frame, LocusPoint, LocusSweep, OMEGA_KEY, OperatingPoint, Spacing, StabilityPoint, SweepSpec,
-    scenario_locus, stability,
+    Frame, LocusPoint, LocusSweepBox, OMEGA_KEY, OperatingPoint, Spacing, StabilityPoint,
+    SweepSpec, campbell_sweeps, scenario_locus, stability,
 };
 use rotorlab::scenario::Scenario;
 
@@ -42,38 +42,11 @@ pub enum AnalysisKind {
     },
 }
 
-/// One locus sweep, type-erased (the core's sweep closure type cannot be named).
-trait Sweep {
-    fn step(&mut self) -> Result<(), String>;
-    fn is_done(&self) -> bool;
-    fn progress(&self) -> (usize, usize);
-    fn points(&self) -> &[LocusPoint];
-}
-
-impl<F: FnMut(f64) -> Result<rotorlab::analysis::LocusModel, rotorlab::analysis::AnalysisError>>
-    Sweep for LocusSweep<F>
-{
-    fn step(&mut self) -> Result<(), String> {
-        LocusSweep::step(self)
-            .map(|_| ())
-            .map_err(|e| e.to_string())
-    }
-    fn is_done(&self) -> bool {
-        LocusSweep::is_done(self)
-    }
-    fn progress(&self) -> (usize, usize) {
-        LocusSweep::progress(self)
-    }
-    fn points(&self) -> &[LocusPoint] {
-        LocusSweep::points(self)
-    }
-}
-
 enum Work {
-    Locus(Box<dyn Sweep>),
+    Locus(LocusSweepBox),
     Campbell {
-        rotating: Box<dyn Sweep>,
-        fixed: Option<Box<dyn Sweep>>,
+        rotating: LocusSweepBox,
+        fixed: Option<LocusSweepBox>,
     },
     Stability {
         scenario: Box<Scenario>,
@@ -134,27 +107,10 @@ impl AnalysisTask {
                 ))
             }
             AnalysisKind::Campbell { from, to, steps } => {
-                let mut s = scenario.clone();
-                s.set("rotor.speed.mode", "constant")
-                    .map_err(|e| e.to_string())?;
+                // The same sweeps as `rotorlab campbell`.
                 let spec = omega_spec(*from, *to, *steps);
-                let rotating: Box<dyn Sweep> = Box::new(
-                    scenario_locus(
-                        &s,
-                        spec.clone(),
-                        OperatingPoint::Equilibrium,
-                        Frame::RotatingFromMultiBlade,
-                    )
-                    .map_err(err)?,
-                );
-                let fixed: Option<Box<dyn Sweep>> = if s.rotor.blade_count >= 3 {
-                    Some(Box::new(
-                        scenario_locus(&s, spec, OperatingPoint::Equilibrium, Frame::MultiBlade)
-                            .map_err(err)?,
-                    ))
-                } else {
-                    None
-                };
+                let (rotating, fixed) =
+                    campbell_sweeps(scenario, spec, OperatingPoint::Equilibrium).map_err(err)?;
                 Work::Campbell { rotating, fixed }
             }
             AnalysisKind::Stability { from, to, steps } => Work::Stability {
@@ -184,13 +140,14 @@ impl AnalysisTask {
     }
 
     fn step(&mut self) -> Result<(), String> {
+        let err = |e: rotorlab::analysis::AnalysisError| e.to_string();
         match &mut self.work {
-            Work::Locus(s) => s.step(),
+            Work::Locus(s) => s.step().map_err(err),
             Work::Campbell { rotating, fixed } => {
                 if !rotating.is_done() {
-                    rotating.step()
+                    rotating.step().map_err(err)
                 } else if let Some(f) = fixed.as_mut().filter(|f| !f.is_done()) {
-                    f.step()
+                    f.step().map_err(err)
                 } else {
                     Ok(())
                 }

@@ -143,3 +143,30 @@ fn frequency_top(
         (blades + 1) as f64 * to
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rotorlab::analysis::{OperatingPoint, campbell};
+
+    /// The page's fan diagram and `rotorlab campbell` run the same study: on a moving hub
+    /// (ground-resonance stand) both frames give the same numbers.
+    #[test]
+    fn the_page_and_the_cli_give_the_same_fan() {
+        let s = Scenario::preset("hammond-gr").unwrap();
+        let mut view = CampbellView::new(4.0, 40.0, true);
+        view.steps = 5;
+        view.update(&s, 1, f64::INFINITY, &|| 0.0);
+        let task = view.analysis.task().expect("the fan started");
+        assert!(
+            task.is_done() && task.error().is_none(),
+            "{:?}",
+            task.error()
+        );
+        let omegas: Vec<f64> = (0..5).map(|k| 4.0 + 9.0 * k as f64).collect();
+        let cli = campbell(&s, &omegas, OperatingPoint::Equilibrium).unwrap();
+        assert_eq!(task.locus(), &cli.rotating[..]);
+        assert_eq!(task.fixed_frame(), &cli.fixed[..]);
+        assert!(!cli.fixed.is_empty());
+    }
+}

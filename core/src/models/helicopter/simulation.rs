@@ -74,6 +74,21 @@ impl Simulation {
         self.steps as f64 * self.dt
     }
 
+    /// Whether the integrator takes fixed steps of [`Simulation::dt`] (RK4), so that a step too
+    /// large for the stiffest mode can blow the run up (see [`crate::analysis::explain_stop`]).
+    pub fn is_fixed_step(&self) -> bool {
+        matches!(self.integrator, Integrator::Rk4(_))
+    }
+
+    /// Why the last [`Simulation::step`] failed, if the step size explains it (fixed-step runs
+    /// only): the fastest mode and the step it allows, in a sentence.
+    pub fn step_size_cause(&self) -> Option<String> {
+        if !self.is_fixed_step() {
+            return None;
+        }
+        crate::analysis::explain_stop(&self.heli, self.dt, self.time(), &self.x)
+    }
+
     /// The step (or output interval), s.
     pub fn dt(&self) -> f64 {
         self.dt
