@@ -177,9 +177,7 @@ impl SimRunner {
             return false;
         }
         if let Err(e) = self.sim.step() {
-            let cause = self
-                .sim
-                .step_size_cause()
+            let cause = rotorlab::analysis::step_size_cause(&self.sim)
                 .map(|c| format!(" Likely cause: {c}."))
                 .unwrap_or_default();
             self.stopped = Some(format!(

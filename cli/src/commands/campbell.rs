@@ -3,22 +3,20 @@
 //! them) and the fixed (multi-blade) frame, with the k/rev lines, as JSON or CSV. The same
 //! sweeps as the page's fan diagram (`rotorlab::analysis::campbell_sweeps`).
 
-use super::linearize::{parse_at, scenario_with_sets};
+use super::args::{ScenarioArgs, parse_at, parse_range};
 use clap::Args;
-use rotorlab::analysis::{LocusPoint, campbell, parse_range};
+use rotorlab::analysis::{LocusPoint, campbell};
 use std::fmt::Write as _;
 
 /// Arguments of `rotorlab campbell`.
 #[derive(Args, Debug)]
 pub struct CampbellArgs {
-    /// Scenario: a TOML file or a preset name.
-    pub scenario: String,
+    /// The scenario and its `--set` overrides.
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
     /// Rotor speeds FROM:TO:COUNT, rad/s (e.g. 4:40:37).
     #[arg(long)]
     pub omega: String,
-    /// Override a scenario value (repeatable).
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
     /// Operating point at each speed: `initial`, `equilibrium` or a time, s.
     #[arg(long, default_value = "equilibrium")]
     pub at: String,
@@ -46,8 +44,8 @@ fn rows(s: &mut String, frame: &str, pts: &[LocusPoint]) {
 
 /// Runs `rotorlab campbell`.
 pub fn run(args: &CampbellArgs) -> Result<(), String> {
-    let s = scenario_with_sets(&args.scenario, &args.set)?;
-    let omegas = parse_range("--omega", &args.omega).map_err(|e| e.to_string())?;
+    let s = args.scenario.load()?;
+    let omegas = parse_range("--omega", &args.omega)?;
     let data = campbell(&s, &omegas, parse_at(&args.at)?).map_err(|e| e.to_string())?;
     if args.json {
         out!(

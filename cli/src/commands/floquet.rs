@@ -2,18 +2,16 @@
 //! the fourth-order Magnus integrator along the relative equilibrium): multipliers, exponents
 //! with the frequency resolved modulo Ω, and the stability verdict.
 
-use super::linearize::scenario_with_sets;
+use super::args::ScenarioArgs;
 use clap::Args;
 use rotorlab::analysis::scenario_floquet;
 
 /// Arguments of `rotorlab floquet`.
 #[derive(Args, Debug)]
 pub struct FloquetArgs {
-    /// Scenario: a TOML file or a preset name.
-    pub scenario: String,
-    /// Override a scenario value (repeatable).
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
+    /// The scenario and its `--set` overrides.
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
     /// Print JSON (the full result, monodromy matrix included).
     #[arg(long)]
     pub json: bool,
@@ -21,7 +19,7 @@ pub struct FloquetArgs {
 
 /// Runs `rotorlab floquet`.
 pub fn run(args: &FloquetArgs) -> Result<(), String> {
-    let s = scenario_with_sets(&args.scenario, &args.set)?;
+    let s = args.scenario.load()?;
     let fl = scenario_floquet(&s).map_err(|e| e.to_string())?;
     if args.json {
         out!(

@@ -1,45 +1,11 @@
 //! `rotorlab linearize`: A, B, C, D of a scenario about an operating point, written as JSON,
-//! CSV or a MATLAB/Octave script (by the extension of `--out`). Also holds the argument
-//! helpers the other analysis commands share (`--set`, `--at`, `--frame`).
+//! CSV or a MATLAB/Octave script (by the extension of `--out`). Also holds `--frame`, which the
+//! other analysis commands share.
 
-use super::simulate::load_scenario;
+use super::args::{ScenarioArgs, parse_at};
 use clap::{Args, ValueEnum};
-use rotorlab::analysis::{Frame, OperatingPoint, linearize_scenario};
-use rotorlab::scenario::{Scenario, clip};
+use rotorlab::analysis::{Frame, linearize_scenario};
 use std::path::PathBuf;
-
-/// Loads a scenario (file or preset) and applies `--set KEY=VALUE` overrides, naming the bad one.
-pub fn scenario_with_sets(arg: &str, sets: &[String]) -> Result<Scenario, String> {
-    let mut s = load_scenario(arg)?;
-    for kv in sets {
-        let (k, v) = kv
-            .split_once('=')
-            .ok_or_else(|| format!("--set {}: expected KEY=VALUE", clip(kv)))?;
-        s.set(k.trim(), v.trim())
-            .map_err(|e| format!("--set {}: {e}", clip(kv)))?;
-    }
-    s.validate().map_err(|e| e.to_string())?;
-    Ok(s)
-}
-
-/// Parses `--at`: `initial`, `equilibrium`, or a time in seconds.
-pub fn parse_at(text: &str) -> Result<OperatingPoint, String> {
-    match text.trim() {
-        "initial" | "0" => Ok(OperatingPoint::Initial),
-        "equilibrium" | "eq" => Ok(OperatingPoint::Equilibrium),
-        t => {
-            let v: f64 = t.parse().map_err(|_| {
-                format!("--at `{t}`: expected `initial`, `equilibrium` or a time in seconds")
-            })?;
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(format!(
-                    "--at {v}: the time must be finite and at least 0 s"
-                ));
-            }
-            Ok(OperatingPoint::Time(v))
-        }
-    }
-}
 
 /// The frame of the modes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -69,11 +35,9 @@ impl From<FrameArg> for Frame {
 /// Arguments of `rotorlab linearize`.
 #[derive(Args, Debug)]
 pub struct LinearizeArgs {
-    /// Scenario: a TOML file or a preset name.
-    pub scenario: String,
-    /// Override a scenario value, e.g. `--set rotor.speed.omega_set=30` (repeatable).
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
+    /// The scenario and its `--set` overrides.
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
     /// Operating point: `initial`, `equilibrium` (Newton, hub azimuths frozen) or a time, s.
     #[arg(long, default_value = "initial")]
     pub at: String,
@@ -96,7 +60,7 @@ pub fn run(args: &LinearizeArgs) -> Result<(), String> {
             args.out.display()
         ));
     }
-    let s = scenario_with_sets(&args.scenario, &args.set)?;
+    let s = args.scenario.load()?;
     let at = parse_at(&args.at)?;
     let lm = linearize_scenario(&s, at).map_err(|e| e.to_string())?;
     let text = match ext.as_str() {

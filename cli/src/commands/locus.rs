@@ -2,7 +2,8 @@
 //! optionally normalized by the rotor speed, as JSON (a list of `{"param": .., "modes": [..]}`)
 //! or CSV (one row per branch and point).
 
-use super::linearize::{FrameArg, parse_at, scenario_with_sets};
+use super::args::{ScenarioArgs, parse_at};
+use super::linearize::FrameArg;
 use clap::Args;
 use rotorlab::analysis::{LocusPoint, Spacing, SweepSpec, scenario_locus};
 use serde_json::{Value, json};
@@ -11,8 +12,9 @@ use std::fmt::Write as _;
 /// Arguments of `rotorlab locus`.
 #[derive(Args, Debug)]
 pub struct LocusArgs {
-    /// Scenario: a TOML file or a preset name.
-    pub scenario: String,
+    /// The scenario and its `--set` overrides.
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
     /// Scenario key to sweep, e.g. rotor.speed.omega_set, rotor.lag.damping, rotor.blades.1.mass.
     #[arg(long)]
     pub param: String,
@@ -31,9 +33,6 @@ pub struct LocusArgs {
     /// Add σ/Ω and ω/Ω (the locus normalized by the rotor speed).
     #[arg(long)]
     pub normalize: bool,
-    /// Override a scenario value (repeatable).
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
     /// Operating point at each value: `initial`, `equilibrium` or a time, s.
     #[arg(long, default_value = "initial")]
     pub at: String,
@@ -102,7 +101,7 @@ pub fn to_csv(points: &[LocusPoint], normalize: bool) -> String {
 
 /// Runs `rotorlab locus`.
 pub fn run(args: &LocusArgs) -> Result<(), String> {
-    let s = scenario_with_sets(&args.scenario, &args.set)?;
+    let s = args.scenario.load()?;
     let spec = SweepSpec {
         param: args.param.clone(),
         from: args.from,

@@ -1,5 +1,6 @@
 //! One module per subcommand; each exposes `run(...) -> Result<(), String>`.
 
+pub mod args;
 pub mod campbell;
 pub mod floquet;
 pub mod linearize;

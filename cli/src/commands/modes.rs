@@ -1,7 +1,8 @@
 //! `rotorlab modes`: eigenvalues of a scenario with frequency, per-rev, damping ratio and label,
 //! as a table or as JSON `{"omega": .., "modes": [..]}`.
 
-use super::linearize::{FrameArg, parse_at, scenario_with_sets};
+use super::args::{ScenarioArgs, parse_at};
+use super::linearize::FrameArg;
 use clap::Args;
 use rotorlab::analysis::{Mode, scenario_modes};
 use std::fmt::Write as _;
@@ -9,11 +10,9 @@ use std::fmt::Write as _;
 /// Arguments of `rotorlab modes`.
 #[derive(Args, Debug)]
 pub struct ModesArgs {
-    /// Scenario: a TOML file or a preset name.
-    pub scenario: String,
-    /// Override a scenario value (repeatable).
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
+    /// The scenario and its `--set` overrides.
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
     /// Operating point: `initial`, `equilibrium` or a time, s.
     #[arg(long, default_value = "initial")]
     pub at: String,
@@ -52,7 +51,7 @@ pub fn mode_table(modes: &[Mode]) -> String {
 
 /// Runs `rotorlab modes`.
 pub fn run(args: &ModesArgs) -> Result<(), String> {
-    let s = scenario_with_sets(&args.scenario, &args.set)?;
+    let s = args.scenario.load()?;
     let rep =
         scenario_modes(&s, parse_at(&args.at)?, args.frame.into()).map_err(|e| e.to_string())?;
     if args.json {

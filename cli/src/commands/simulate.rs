@@ -1,10 +1,11 @@
 //! `rotorlab simulate SCENARIO`: runs a scenario (a TOML file or a preset name) headless and
 //! writes every channel as CSV; `rotorlab channels SCENARIO` lists the channels with units.
 
+use super::args::{ScenarioArgs, load_scenario};
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rotorlab::models::helicopter::Simulation;
-use rotorlab::scenario::{IntegratorKind, Scenario, clip, preset_names, preset_source, readable};
+use rotorlab::scenario::{IntegratorKind, Scenario, readable};
 use rotorlab::signal::{Stft, StftConfig, Window, order_lines};
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -50,11 +51,9 @@ pub enum IntegratorArg {
 #[derive(Args, Debug)]
 #[command(after_help = CHANNEL_HELP, after_long_help = CHANNEL_HELP)]
 pub struct SimulateArgs {
-    /// Scenario: a TOML file or a preset name (see `rotorlab presets`).
-    pub scenario: String,
-    /// Override a parameter by dotted key, e.g. rotor.speed.omega_set=30 (repeatable).
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
+    /// The scenario and its `--set` overrides.
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
     /// Simulated time, s (overrides run.duration).
     #[arg(long, allow_negative_numbers = true)]
     pub duration: Option<f64>,
@@ -81,32 +80,9 @@ pub struct SimulateArgs {
     pub window_length: usize,
 }
 
-/// Reads a scenario from a file path or a preset name.
-pub fn load_scenario(arg: &str) -> Result<Scenario, String> {
-    let path = Path::new(arg);
-    if path.is_file() {
-        let src = std::fs::read_to_string(path).map_err(|e| format!("{arg}: {e}"))?;
-        return Scenario::from_file_toml(&src).map_err(|e| format!("{arg}: {e}"));
-    }
-    if preset_source(arg).is_some() {
-        return Scenario::preset(arg).map_err(|e| e.to_string());
-    }
-    Err(format!(
-        "`{arg}` is neither a scenario file nor a preset; the presets are: {}",
-        preset_names().collect::<Vec<_>>().join(", ")
-    ))
-}
-
 /// Applies `--set`, `--duration`, `--dt` and `--integrator`, then validates.
 fn configure(args: &SimulateArgs) -> Result<Scenario, String> {
-    let mut s = load_scenario(&args.scenario)?;
-    for kv in &args.set {
-        let (key, value) = kv
-            .split_once('=')
-            .ok_or_else(|| format!("--set {}: expected KEY=VALUE", clip(kv)))?;
-        s.set(key.trim(), value.trim())
-            .map_err(|e| format!("--set {}: {e}", clip(kv)))?;
-    }
+    let mut s = args.scenario.load_unvalidated()?;
     if let Some(d) = args.duration {
         s.run.duration = d;
     }
@@ -226,7 +202,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
                 "the simulation stopped at t = {:.4} s (the CSV holds the run up to there): {e}",
                 sim.time()
             );
-            if let Some(cause) = sim.step_size_cause() {
+            if let Some(cause) = rotorlab::analysis::step_size_cause(&sim) {
                 message += &format!(". Likely cause: {cause}");
             }
             failure = Some(message);
@@ -239,7 +215,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
                 Err(e) if e.starts_with("writing the CSV") => return Err(e),
                 Err(e) => {
                     let mut message = format!("the simulation stopped: {e}");
-                    if let Some(cause) = sim.step_size_cause() {
+                    if let Some(cause) = rotorlab::analysis::step_size_cause(&sim) {
                         message += &format!(". Likely cause: {cause}");
                     }
                     failure = Some(message);

@@ -345,31 +345,10 @@ impl Default for PngOptions {
     }
 }
 
-/// Viridis anchor colors at 0, 1/7, ..., 1 (matplotlib's perceptually uniform map).
-const VIRIDIS: [(u8, u8, u8); 8] = [
-    (68, 1, 84),
-    (70, 50, 127),
-    (54, 92, 141),
-    (39, 127, 143),
-    (31, 162, 136),
-    (74, 194, 110),
-    (160, 219, 57),
-    (254, 232, 37),
-];
-
-/// Viridis color at `u` in [0, 1] (clamped), linear between the anchors.
+/// Viridis color at `u` in [0, 1] (clamped): the core's colour map, the same as the page's.
 pub fn viridis(u: f64) -> RGBColor {
-    let u = if u.is_finite() {
-        u.clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let x = u * (VIRIDIS.len() - 1) as f64;
-    let i = (x.floor() as usize).min(VIRIDIS.len() - 2);
-    let t = x - i as f64;
-    let lerp = |a: u8, b: u8| (a as f64 + (b as f64 - a as f64) * t).round() as u8;
-    let (a, b) = (VIRIDIS[i], VIRIDIS[i + 1]);
-    RGBColor(lerp(a.0, b.0), lerp(a.1, b.1), lerp(a.2, b.2))
+    let [r, g, b] = rotorlab::signal::colormap::viridis(u);
+    RGBColor(r, g, b)
 }
 
 /// Colors of successive order lines (chosen to stand out on viridis).

@@ -2,21 +2,19 @@
 //! of the multi-blade system where it is time-invariant, Floquet where it is periodic), as a
 //! table or JSON (a list of `{"omega": .., "max_re": .., "label": ..}`).
 
-use super::linearize::scenario_with_sets;
+use super::args::{ScenarioArgs, parse_range};
 use clap::Args;
-use rotorlab::analysis::{parse_range, stability};
+use rotorlab::analysis::stability;
 
 /// Arguments of `rotorlab stability`.
 #[derive(Args, Debug)]
 pub struct StabilityArgs {
-    /// Scenario: a TOML file or a preset name.
-    pub scenario: String,
+    /// The scenario and its `--set` overrides.
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
     /// Rotor speeds FROM:TO:COUNT, rad/s (e.g. 4:40:37).
     #[arg(long)]
     pub omega: String,
-    /// Override a scenario value (repeatable), e.g. `--set rotor.blades.2.lag_damping=0`.
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
     /// Print JSON.
     #[arg(long)]
     pub json: bool,
@@ -24,8 +22,8 @@ pub struct StabilityArgs {
 
 /// Runs `rotorlab stability`.
 pub fn run(args: &StabilityArgs) -> Result<(), String> {
-    let s = scenario_with_sets(&args.scenario, &args.set)?;
-    let omegas = parse_range("--omega", &args.omega).map_err(|e| e.to_string())?;
+    let s = args.scenario.load()?;
+    let omegas = parse_range("--omega", &args.omega)?;
     let pts = stability(&s, &omegas).map_err(|e| e.to_string())?;
     if args.json {
         out!(

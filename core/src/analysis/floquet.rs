@@ -328,6 +328,9 @@ fn analyze<S: Linearizable + ?Sized>(
         };
         let mut mode = Mode::from_eigenvalue(C64::new(re.max(-1e300), im), big_omega, label, part);
         mode.re = re;
+        if !fixed_dofs.is_empty() {
+            mode.role = super::modes::lead_role(&vec_h, lambda, &fixed_dofs);
+        }
         modes.push(FloquetMode {
             mode,
             multiplier_re: mu.re,

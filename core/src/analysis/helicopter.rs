@@ -2,7 +2,7 @@
 //! collective pitch, external forces), its sensor channels as outputs, and its degrees of
 //! freedom with their generalized inertias (the mass-matrix diagonal) for mode labels.
 
-use super::{BladeDof, DofInfo, Linearizable};
+use super::{BladeDof, DofInfo, DofRole, Linearizable};
 use crate::integrate::{System, SystemError};
 use crate::models::helicopter::{
     BodyKind, ControllerLabel, Helicopter, JointLabel, RotorKind, TangentLabel,
@@ -116,6 +116,11 @@ impl Linearizable for Helicopter {
             .enumerate()
             .map(|(i, d)| {
                 let word = joint_word(d.joint);
+                let role = match d.body {
+                    BodyKind::Blade { .. } => DofRole::Blade,
+                    BodyKind::Hub { .. } => DofRole::Drive,
+                    BodyKind::Fuselage | BodyKind::Carriage { .. } => DofRole::Airframe,
+                };
                 let (label, blade) = match d.body {
                     BodyKind::Blade { rotor, index } => {
                         let prefix = if rotor == RotorKind::Tail {
@@ -147,7 +152,7 @@ impl Linearizable for Helicopter {
                     BodyKind::Fuselage => (format!("fuselage {word}"), None),
                     BodyKind::Carriage { .. } => (format!("hub {word}"), None),
                 };
-                let mut info = DofInfo::plain(label, i, Some(nv + i), diag[i]);
+                let mut info = DofInfo::plain(label, i, Some(nv + i), diag[i]).with_role(role);
                 info.blade = blade;
                 info
             })
@@ -158,7 +163,7 @@ impl Linearizable for Helicopter {
                 Some(TangentLabel::Controller(l)) => controller_name(*l),
                 _ => self.tangent_name(2 * nv + c),
             };
-            out.push(DofInfo::plain(name, 2 * nv + c, None, 1.0));
+            out.push(DofInfo::plain(name, 2 * nv + c, None, 1.0).with_role(DofRole::Controller));
         }
         out
     }

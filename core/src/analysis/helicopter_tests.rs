@@ -290,7 +290,6 @@ fn bad_inputs_are_named_errors() {
         .err()
         .unwrap();
     assert!(e.to_string().contains("at (time)"));
-    assert!(parse_range("omega", "4:40").is_err());
 }
 
 /// A root locus over rotor speed keeps each branch continuous: consecutive points of one
@@ -378,4 +377,41 @@ fn rotating_view_of_the_multiblade_modes_is_stable_and_blade_consistent() {
     );
     let in_fixed = freq(&fixed, "progressive flap");
     assert!((progressive - (in_fixed - omega)).abs() < 1e-9);
+}
+
+/// Every DOF has a typed role (no study matches labels): blade hinges are `Blade`, hub rotations
+/// `Drive`, the speed-loop and hold states `Controller`, the fuselage and stand `Airframe`; and
+/// each mode carries the role of its leading DOF.
+#[test]
+fn dofs_and_modes_carry_typed_roles() {
+    let mut s = Scenario::preset("seed-spinup").unwrap();
+    s.set("rotor.speed.mode", "constant").unwrap();
+    let op = operating_point(&s, OperatingPoint::Equilibrium).unwrap();
+    let dofs = op.heli.dofs();
+    for d in &dofs {
+        let want = if d.label.contains("blade") {
+            DofRole::Blade
+        } else if d.label.contains("hub rotation") {
+            DofRole::Drive
+        } else if d.label.contains("integral") || d.label.contains("filter") {
+            DofRole::Controller
+        } else {
+            DofRole::Airframe
+        };
+        assert_eq!(d.role, want, "{}", d.label);
+    }
+    for role in [
+        DofRole::Blade,
+        DofRole::Drive,
+        DofRole::Controller,
+        DofRole::Airframe,
+    ] {
+        assert!(dofs.iter().any(|d| d.role == role), "no {role:?} DOF");
+    }
+    let report = scenario_modes(&s, OperatingPoint::Equilibrium, Frame::Rotating).unwrap();
+    for m in &report.modes {
+        let lead = &m.participation[0].0;
+        let d = dofs.iter().find(|d| &d.label == lead).unwrap();
+        assert_eq!(m.role, d.role, "{}: led by {lead}", m.label);
+    }
 }

@@ -8,58 +8,9 @@
 //! | h_j | step for tangent column j: `rel_step · max(1, scale_j)` | unit of component j |
 //! | A_{·j} | (f(x₀ ⊕ h_j e_j) − f(x₀ ⊕ −h_j e_j)) / 2h_j, f the tangent derivative | 1/s |
 
-use super::{AnalysisError, LinearModel, MbcDof};
+use super::{AnalysisError, DofInfo, LinearModel};
 use crate::integrate::{Rk4, System, SystemError};
 use nalgebra::{DMatrix, DVector};
-
-/// What a model's degree of freedom is, for mode labels and multi-blade coordinates.
-#[derive(Clone, Debug, PartialEq)]
-pub struct DofInfo {
-    /// Human label, e.g. "blade 2 lag", "fuselage roll", "hub x".
-    pub label: String,
-    /// Tangent index of the displacement coordinate.
-    pub position: usize,
-    /// Tangent index of the matching rate, if the state holds one (second-order DOFs).
-    pub rate: Option<usize>,
-    /// Generalized inertia used to weigh the DOF's energy (kg, kg·m²); 1 when unknown.
-    pub inertia: f64,
-    /// Set when the DOF is a blade hinge: which rotor, blade and motion.
-    pub blade: Option<BladeDof>,
-    /// Set when the DOF is a multi-blade coordinate (after an MBC transform).
-    pub mbc: Option<MbcDof>,
-}
-
-impl DofInfo {
-    /// A DOF that is neither a blade hinge nor a multi-blade coordinate.
-    pub fn plain(
-        label: impl Into<String>,
-        position: usize,
-        rate: Option<usize>,
-        inertia: f64,
-    ) -> Self {
-        Self {
-            label: label.into(),
-            position,
-            rate,
-            inertia,
-            blade: None,
-            mbc: None,
-        }
-    }
-}
-
-/// A blade hinge degree of freedom, for multi-blade coordinates.
-#[derive(Clone, Debug, PartialEq)]
-pub struct BladeDof {
-    /// Rotor index (0 main, 1 tail, …).
-    pub rotor: usize,
-    /// Blade index 0..n_blades, in the direction of rotation.
-    pub blade: usize,
-    /// Number of blades on this rotor.
-    pub n_blades: usize,
-    /// Hinge motion: "flap", "lag" or "feather".
-    pub motion: String,
-}
 
 /// A [`System`] with inputs and outputs, so it can be linearized in control notation.
 ///

@@ -13,34 +13,9 @@
 //! Components that are not blade hinges pass through unchanged. For an isotropic rotor in
 //! steady hover, A_M is constant although A(ψ) in blade coordinates is periodic.
 
-use super::{AnalysisError, C64, DofInfo};
+use super::{AnalysisError, C64, DofInfo, MbcDof, MbcKind};
 use nalgebra::DMatrix;
-use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
-
-/// Which multi-blade coordinate a DOF is.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum MbcKind {
-    /// Collective q₀.
-    Collective,
-    /// Cyclic cosine q_nc of harmonic n.
-    Cos(usize),
-    /// Cyclic sine q_ns of harmonic n.
-    Sin(usize),
-    /// Differential q_d (even N only).
-    Differential,
-}
-
-/// A multi-blade coordinate DOF, for labels.
-#[derive(Clone, Debug, PartialEq)]
-pub struct MbcDof {
-    /// Rotor index.
-    pub rotor: usize,
-    /// Hinge motion ("flap", "lag", "feather").
-    pub motion: String,
-    /// Which coordinate.
-    pub kind: MbcKind,
-}
 
 /// The Coleman transform of one rotor's blade DOFs.
 #[derive(Clone, Debug)]

@@ -13,6 +13,7 @@
 //! | μ | Floquet multiplier | – |
 
 mod assignment;
+mod dofs;
 mod eigen;
 mod error;
 mod floquet;
@@ -22,31 +23,34 @@ mod linearize;
 mod locus;
 mod mbc;
 mod modes;
-mod scenario;
 mod step_limit;
+mod studies;
 
 pub use assignment::min_cost_assignment;
+pub use dofs::{BladeDof, DofInfo, DofRole, MbcDof, MbcKind};
 pub use eigen::{C64, EigenDecomposition, eigen_decomposition, eigenvalues};
 pub use error::AnalysisError;
 pub use floquet::{FloquetMode, FloquetOptions, FloquetResult, Verdict, floquet, floquet_magnus};
 pub use helicopter::{blade_count, hub_azimuth_tangent};
 pub use linear_model::LinearModel;
 pub use linearize::{
-    BladeDof, DofInfo, Equilibrium, EquilibriumOptions, Linearizable, LinearizeOptions,
-    check_state, find_equilibrium, linearize, simulate_to, state_jacobian,
+    Equilibrium, EquilibriumOptions, Linearizable, LinearizeOptions, check_state, find_equilibrium,
+    linearize, simulate_to, state_jacobian,
 };
 pub use locus::{LocusModel, LocusPoint, LocusSweep, MAX_SWEEP_POINTS, Spacing, SweepSpec};
-pub use mbc::{MbcDof, MbcKind, MbcTransform, mbc_label};
+pub use mbc::{MbcTransform, mbc_label};
 pub use modes::{
-    Mode, least_stable, mode_label, modes_from_eigen, modes_from_eigen_in, modes_of, participation,
-    pattern_name,
+    Mode, lead_role, least_stable, mode_label, modes_from_eigen, modes_from_eigen_in, modes_of,
+    participation, pattern_name,
 };
-pub use scenario::{
+pub use step_limit::{
+    RK4_STABLE_STEP_TIMES_RATE, StepLimit, explain_stop, step_limit, step_size_cause,
+};
+pub use studies::{
     CampbellData, Frame, LocusSweepBox, ModesReport, OMEGA_KEY, Operating, OperatingPoint,
     SliceableSweep, StabilityPoint, apply_settings, campbell, campbell_sweeps, linearize_scenario,
-    operating_point, parse_range, scenario_floquet, scenario_locus, scenario_modes, stability,
+    operating_point, scenario_floquet, scenario_locus, scenario_modes, stability,
 };
-pub use step_limit::{RK4_STABLE_STEP_TIMES_RATE, StepLimit, explain_stop, step_limit};
 
 #[cfg(test)]
 mod floquet_tests;

@@ -14,7 +14,7 @@
 //! n = N/2 differential, n = 1 regressive cyclic (fixed-frame frequency |ω − Ω|), n = N − 1
 //! progressive cyclic (ω + Ω), other n the higher cyclic pairs.
 
-use super::{AnalysisError, C64, DofInfo, EigenDecomposition, eigen_decomposition};
+use super::{AnalysisError, C64, DofInfo, DofRole, EigenDecomposition, eigen_decomposition};
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
@@ -45,6 +45,9 @@ pub struct Mode {
     pub label: String,
     /// The largest energy shares (DOF label, fraction 0..1), largest first, at most 4.
     pub participation: Vec<(String, f64)>,
+    /// The role of the DOF with the largest energy share (airframe, blade, drive, controller).
+    #[serde(default)]
+    pub role: DofRole,
 }
 
 impl Mode {
@@ -72,6 +75,7 @@ impl Mode {
             damping_ratio: if wn > 0.0 { -lambda.re / wn } else { 0.0 },
             label,
             participation,
+            role: DofRole::Airframe,
         }
     }
 
@@ -287,7 +291,19 @@ pub fn mode_from_eigenvector(
     } else {
         lambda
     };
-    Mode::from_eigenvalue(shown, omega, label, part)
+    let mut mode = Mode::from_eigenvalue(shown, omega, label, part);
+    mode.role = lead_role(v, lambda, dofs);
+    mode
+}
+
+/// The role of the DOF with the largest energy share in eigenvector `v` (Airframe if none).
+pub fn lead_role(v: &[C64], lambda: C64, dofs: &[DofInfo]) -> DofRole {
+    let share = participation(v, lambda, dofs);
+    share
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(b.1))
+        .map_or(DofRole::Airframe, |(j, _)| dofs[j].role)
 }
 
 /// The least stable mode (largest real part) of a list, if any.

@@ -10,7 +10,7 @@
 
 use super::{AnalysisError, Linearizable, LinearizeOptions, modes_of, state_jacobian};
 use crate::integrate::System;
-use crate::models::helicopter::Helicopter;
+use crate::models::helicopter::{Helicopter, Simulation};
 use nalgebra::DMatrix;
 
 /// |h λ| up to which RK4 is stable for every direction of λ in the left half plane that matters
@@ -81,6 +81,15 @@ pub fn explain_stop(heli: &Helicopter, dt: f64, t: f64, x: &[f64]) -> Option<Str
         .flatten()
         .max_by(|p, q| p.rate.total_cmp(&q.rate))?
         .explain(dt)
+}
+
+/// Why the last [`Simulation::step`] of `sim` failed, if the step size explains it (fixed-step
+/// runs only): the fastest mode and the step it allows, in a sentence.
+pub fn step_size_cause(sim: &Simulation) -> Option<String> {
+    if !sim.is_fixed_step() {
+        return None;
+    }
+    explain_stop(sim.helicopter(), sim.dt(), sim.time(), sim.state())
 }
 
 #[cfg(test)]

@@ -1,6 +1,6 @@
 //! Small systems with closed-form answers, shared by the analysis tests.
 
-use super::{BladeDof, DofInfo, Linearizable};
+use super::{BladeDof, DofInfo, DofRole, Linearizable};
 use crate::integrate::{System, SystemError};
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::TAU;
@@ -209,7 +209,8 @@ impl Linearizable for ColemanRotor {
                 2 + b,
                 Some(nd + 2 + b),
                 self.m * self.r * self.r,
-            );
+            )
+            .with_role(DofRole::Blade);
             info.blade = Some(BladeDof {
                 rotor: 0,
                 blade: b,

@@ -21,10 +21,12 @@
 //! centroid. Magnitude columns are calibrated so that a sinusoid of amplitude A on a bin centre
 //! reads A (2|X_k|/Σw); PSD columns so that Σ PSD Δf = Σ(w x)²/Σw² (Parseval).
 
+pub mod colormap;
 mod error;
 mod order;
 mod peaks;
 mod real_fft;
+mod scaling;
 mod spectrogram;
 mod stft;
 mod streaming;
@@ -38,9 +40,8 @@ pub use order::{
     Campbell, OrderLine, OrderTrack, order_frequency, order_lines, track_order_interpolated,
 };
 pub use peaks::{Peak, find_peaks};
+pub use scaling::{DB_FLOOR_POWER, Scaling};
 pub use spectrogram::Spectrogram;
-pub use stft::{
-    DB_FLOOR_POWER, Detrend, Scaling, Stft, StftConfig, hop_from_overlap, sample_rate_from_times,
-};
+pub use stft::{Detrend, Stft, StftConfig, hop_from_overlap, sample_rate_from_times};
 pub use streaming::StreamingSpectrogram;
 pub use window::{FLAT_TOP_COEFFICIENTS, KAISER_BETA_MAX, Window, WindowStats, bessel_i0};

@@ -1,8 +1,9 @@
 //! Order analysis of run-ups: order lines, order tracking and the Campbell (waterfall) table.
 
 use super::error::{SignalError, check_finite};
+use super::scaling::Scaling;
 use super::spectrogram::Spectrogram;
-use super::stft::{Scaling, Stft};
+use super::stft::Stft;
 use rustfft::num_complex::Complex64;
 use std::f64::consts::PI;
 

@@ -1,6 +1,7 @@
 //! Peak picking in spectrum columns.
 
-use super::stft::{Scaling, Stft};
+use super::scaling::Scaling;
+use super::stft::Stft;
 use rustfft::num_complex::Complex64;
 use std::f64::consts::PI;
 

@@ -1,7 +1,7 @@
 //! The spectrogram: a time × frequency table of one scaling.
 
 use super::error::SignalError;
-use super::stft::{DB_FLOOR_POWER, Scaling};
+use super::scaling::{DB_FLOOR_POWER, Scaling};
 
 /// A spectrogram: `n_columns` columns (times) of `n_frequencies` values each, stored column by
 /// column.

@@ -1,30 +1,9 @@
-//! A perceptual colour map (viridis, sampled at 9 anchors and interpolated linearly in sRGB).
+//! The spectrogram colour map of the core ([`rotorlab::signal::colormap`]), as egui colours.
 
-const VIRIDIS: [[u8; 3]; 9] = [
-    [68, 1, 84],
-    [71, 44, 122],
-    [59, 81, 139],
-    [44, 113, 142],
-    [33, 144, 141],
-    [39, 173, 129],
-    [92, 200, 99],
-    [170, 220, 50],
-    [253, 231, 37],
-];
-
-/// The colour of `t` in [0, 1] (clamped).
+/// The colour of `t` in [0, 1] (clamped): the core's viridis, the same as the CLI's PNG.
 pub fn viridis(t: f64) -> egui::Color32 {
-    let t = if t.is_finite() {
-        t.clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let x = t * (VIRIDIS.len() - 1) as f64;
-    let i = (x.floor() as usize).min(VIRIDIS.len() - 2);
-    let f = x - i as f64;
-    let mix = |a: u8, b: u8| (f64::from(a) + (f64::from(b) - f64::from(a)) * f).round() as u8;
-    let (a, b) = (VIRIDIS[i], VIRIDIS[i + 1]);
-    egui::Color32::from_rgb(mix(a[0], b[0]), mix(a[1], b[1]), mix(a[2], b[2]))
+    let [r, g, b] = rotorlab::signal::colormap::viridis(t);
+    egui::Color32::from_rgb(r, g, b)
 }
 
 #[cfg(test)]

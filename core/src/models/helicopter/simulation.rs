@@ -75,18 +75,9 @@ impl Simulation {
     }
 
     /// Whether the integrator takes fixed steps of [`Simulation::dt`] (RK4), so that a step too
-    /// large for the stiffest mode can blow the run up (see [`crate::analysis::explain_stop`]).
+    /// large for the stiffest mode can blow the run up (`analysis::step_size_cause` says so).
     pub fn is_fixed_step(&self) -> bool {
         matches!(self.integrator, Integrator::Rk4(_))
-    }
-
-    /// Why the last [`Simulation::step`] failed, if the step size explains it (fixed-step runs
-    /// only): the fastest mode and the step it allows, in a sentence.
-    pub fn step_size_cause(&self) -> Option<String> {
-        if !self.is_fixed_step() {
-            return None;
-        }
-        crate::analysis::explain_stop(&self.heli, self.dt, self.time(), &self.x)
     }
 
     /// The step (or output interval), s.

@@ -274,30 +274,6 @@ pub fn scenario_locus(
     })
 }
 
-/// Parses `A:B:N` (from, to, count) into N evenly spaced values, naming the argument on error.
-pub fn parse_range(name: &str, text: &str) -> Result<Vec<f64>, AnalysisError> {
-    let parts: Vec<&str> = text.split(':').collect();
-    let bad = || {
-        AnalysisError::Scenario(format!(
-            "{name} `{text}`: expected FROM:TO:COUNT, e.g. 4:40:37"
-        ))
-    };
-    if parts.len() != 3 {
-        return Err(bad());
-    }
-    let from: f64 = parts[0].trim().parse().map_err(|_| bad())?;
-    let to: f64 = parts[1].trim().parse().map_err(|_| bad())?;
-    let steps: usize = parts[2].trim().parse().map_err(|_| bad())?;
-    SweepSpec {
-        param: name.into(),
-        from,
-        to,
-        steps,
-        spacing: super::Spacing::Linear,
-    }
-    .values()
-}
-
 /// Campbell (fan) data: modal frequencies against rotor speed in both frames.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CampbellData {
@@ -503,15 +479,10 @@ pub fn scenario_floquet(s: &Scenario) -> Result<FloquetResult, AnalysisError> {
     )
 }
 
-/// Whether a mode belongs to the drive train or a controller (its leading DOF is a hub
-/// rotation or a controller state): the slow speed-hold and integrator poles, not rotor or
-/// airframe dynamics.
+/// Whether a mode belongs to the drive train or a controller (its leading DOF's role): the slow
+/// speed-hold and integrator poles, not rotor or airframe dynamics.
 fn is_drive_mode(m: &Mode) -> bool {
-    m.label.starts_with("hub rotation")
-        || m.label.starts_with("tail hub rotation")
-        || m.label.contains("speed integral")
-        || m.label.contains("speed filter")
-        || m.label.starts_with("hold integral")
+    m.role.is_drive_or_controller()
 }
 
 fn least_stable_of<'a>(modes: impl Iterator<Item = &'a Mode>, omega: f64) -> Option<&'a Mode> {
