@@ -264,3 +264,34 @@ fn a_run_past_the_physical_range_stops_with_the_reason_over_the_view() {
         .any(|b| b.x0 > 340.0 && b.y1 < 430.0);
     assert!(over_view, "the message is drawn over the 3D view");
 }
+
+/// The end of a run is visible, and Play after the end runs it again from t = 0 (before, Play
+/// did nothing once the run was complete).
+#[test]
+fn play_after_the_end_runs_again() {
+    let mut h = harness("lesson=spinup&speed=10&run.duration=0.5");
+    for _ in 0..200 {
+        h.run_steps(1);
+        if h.state().run_complete() {
+            break;
+        }
+    }
+    assert!(h.state().run_complete(), "the run ends");
+    h.run_steps(2);
+    assert!(h.state().paused(), "the end pauses");
+    assert!(
+        h.query_by_label_contains("Run complete").is_some(),
+        "the end is shown"
+    );
+    h.get_by_label("Play again").click();
+    h.run_steps(1);
+    assert!(!h.state().paused(), "playing again");
+    assert!(!h.state().run_complete());
+    assert!(
+        h.state().sim_time() < 0.5,
+        "from t = 0: {}",
+        h.state().sim_time()
+    );
+    h.run_steps(3);
+    assert!(h.state().sim_time() > 0.0);
+}

@@ -224,6 +224,23 @@ impl RotorLabApp {
     }
 
     /// Back to t = 0 (parameters kept).
+    /// Play / pause. Play after the run has reached its end starts it again from t = 0.
+    pub(crate) fn toggle_play(&mut self) {
+        if self.paused && self.run_complete() {
+            self.restart();
+            self.paused = false;
+        } else {
+            self.paused = !self.paused;
+        }
+    }
+
+    /// Whether the run reached its duration (and did not stop on an error).
+    pub fn run_complete(&self) -> bool {
+        self.session
+            .runner()
+            .is_ok_and(|r| r.finished() && r.stopped().is_none())
+    }
+
     pub(crate) fn restart(&mut self) {
         if let Some(r) = self.session.runner_mut() {
             r.reset();
@@ -384,7 +401,7 @@ impl RotorLabApp {
             )
         });
         if space && !widget_focused {
-            self.paused = !self.paused;
+            self.toggle_play();
         }
         if step {
             self.step_once();

@@ -27,10 +27,18 @@ impl RotorLabApp {
         ui.horizontal(|ui| {
             ui.strong("RotorLab");
             ui.separator();
-            let label = if self.paused { "Play" } else { "Pause" };
-            let r = ui.button(label).on_hover_text("Space: play / pause");
+            let label = if !self.paused {
+                "Pause"
+            } else if self.run_complete() {
+                "Play again"
+            } else {
+                "Play"
+            };
+            let r = ui
+                .button(label)
+                .on_hover_text("Space: play / pause (after the end: run again from t = 0)");
             if r.clicked() {
-                self.paused = !self.paused;
+                self.toggle_play();
             }
             self.note_widget("play_pause", r.rect);
             let r = ui
@@ -495,6 +503,26 @@ impl RotorLabApp {
             .runner()
             .ok()
             .and_then(|r| r.stopped().map(str::to_owned));
+        // The end of a run is visible where the student looks, with what to do next.
+        if stopped.is_none() && self.run_complete() {
+            let text = format!(
+                "Run complete: t = {:.1} s. Press Play again (or Space) to run it from t = 0.",
+                self.sim_time()
+            );
+            let r = ui.put(
+                egui::Rect::from_center_size(
+                    rect.center_top() + egui::vec2(0.0, 52.0),
+                    egui::vec2((rect.width() - 32.0).clamp(120.0, 520.0), 28.0),
+                ),
+                egui::Label::new(
+                    egui::RichText::new(text)
+                        .color(egui::Color32::from_rgb(230, 235, 240))
+                        .background_color(egui::Color32::from_rgba_unmultiplied(30, 60, 90, 230))
+                        .size(14.0),
+                ),
+            );
+            self.note_widget("run-complete", r.rect);
+        }
         if let Some(msg) = stopped {
             let width = (rect.width() - 32.0).clamp(120.0, 640.0);
             let area = egui::Rect::from_min_size(

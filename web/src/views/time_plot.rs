@@ -1,5 +1,6 @@
 //! Time histories of chosen channels (egui_plot), with a channel picker and an auto-scrolling
-//! window.
+//! window: one strip per unit, stacked, with linked time axes, so that channels of different
+//! units never share a y axis.
 
 use crate::runner::SimRunner;
 use egui_plot::{Legend, Line, Plot};
@@ -77,17 +78,79 @@ impl TimePlot {
             f64::NEG_INFINITY
         };
         let units = runner.channel_units();
-        Plot::new("time_history")
-            .legend(Legend::default())
-            .x_axis_label("time (s)")
-            .auto_bounds(egui::Vec2b::new(true, true))
-            .show(ui, |plot_ui| {
-                for name in channels.iter() {
-                    if let Some(i) = runner.channel_index(name) {
-                        let label = format!("{name} ({})", units[i]);
-                        plot_ui.line(Line::new(label, history.series(0, i, t_min)));
+        let groups = unit_groups(channels, |n| runner.channel_index(n), units);
+        // One strip per unit, stacked, their time axes and cursors linked: angles in rad keep
+        // their own scale next to accelerations or forces.
+        let n = groups.len().max(1);
+        let gap = 4.0;
+        let strip = ((ui.available_height() - gap * (n - 1) as f32) / n as f32).max(60.0);
+        let link = ui.make_persistent_id("time_history_x");
+        if groups.is_empty() {
+            ui.label("Add a channel to plot it.");
+        }
+        for (k, (unit, members)) in groups.iter().enumerate() {
+            let last = k + 1 == groups.len();
+            Plot::new(("time_history", k))
+                .height(strip)
+                .legend(Legend::default())
+                .link_axis(link, [true, false])
+                .link_cursor(link, [true, false])
+                .y_axis_label(if unit.is_empty() { "–" } else { unit })
+                .x_axis_label(if last { "time (s)" } else { "" })
+                .auto_bounds(egui::Vec2b::new(true, true))
+                .show(ui, |plot_ui| {
+                    for (name, i) in members {
+                        let label = format!("{name} ({unit})");
+                        plot_ui.line(Line::new(label, history.series(0, *i, t_min)));
                     }
-                }
-            });
+                });
+            if !last {
+                ui.add_space(gap);
+            }
+        }
+    }
+}
+
+/// The plotted channels grouped by unit, in order of first appearance: (unit, [(name, index)]).
+/// Channels the runner does not have are left out.
+fn unit_groups<'a>(
+    channels: &'a [String],
+    index_of: impl Fn(&str) -> Option<usize>,
+    units: &[&'a str],
+) -> Vec<(&'a str, Vec<(&'a str, usize)>)> {
+    let mut groups: Vec<(&str, Vec<(&str, usize)>)> = Vec::new();
+    for name in channels {
+        let Some(i) = index_of(name) else { continue };
+        let unit = units.get(i).copied().unwrap_or("");
+        match groups.iter_mut().find(|(u, _)| *u == unit) {
+            Some((_, members)) => members.push((name, i)),
+            None => groups.push((unit, vec![(name, i)])),
+        }
+    }
+    groups
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn channels_are_grouped_by_unit_in_order() {
+        let names = ["time", "omega", "lag_1", "acc_pt_y", "lag_2"];
+        let units = ["s", "rad/s", "rad", "m/s²", "rad"];
+        let index = |n: &str| names.iter().position(|m| *m == n);
+        let picked: Vec<String> = ["lag_1", "acc_pt_y", "lag_2", "nope", "omega"]
+            .iter()
+            .map(|s| (*s).to_owned())
+            .collect();
+        let g = unit_groups(&picked, index, &units);
+        assert_eq!(
+            g,
+            vec![
+                ("rad", vec![("lag_1", 2), ("lag_2", 4)]),
+                ("m/s²", vec![("acc_pt_y", 3)]),
+                ("rad/s", vec![("omega", 1)]),
+            ]
+        );
     }
 }
