@@ -133,7 +133,7 @@ impl RotorLabApp {
             real_time_factor: 0.0,
             tab: url.lesson.tabs()[0],
             time_plot: TimePlot::new(url.lesson.plotted_channels()),
-            spectrogram: SpectrogramView::new(4),
+            spectrogram: SpectrogramView::new(4, 0.0),
             modes: ModesView::default(),
             campbell: CampbellView::new(5.0, 50.0, false),
             stability: StabilityView::default(),
@@ -169,7 +169,7 @@ impl RotorLabApp {
         self.tab = lesson.tabs()[0];
         self.time_plot = TimePlot::new(lesson.plotted_channels());
         let blades = self.session.scenario().rotor.blade_count;
-        self.spectrogram = SpectrogramView::new(blades);
+        self.spectrogram = SpectrogramView::new(blades, self.top_rotor_speed());
         self.scene.reset();
         let radius = self.session.runner_mut().map_or(5.0, |r| {
             helicopter_scene::scene_radius(r.simulation_mut().body_poses())
@@ -224,6 +224,12 @@ impl RotorLabApp {
     }
 
     /// Back to t = 0 (parameters kept).
+    /// The highest main-rotor speed the scenario asks for (start or set speed), rad/s.
+    fn top_rotor_speed(&self) -> f64 {
+        let speed = &self.session.scenario().rotor.speed;
+        speed.omega0.abs().max(speed.omega_set.abs())
+    }
+
     /// Play / pause. Play after the run has reached its end starts it again from t = 0.
     pub(crate) fn toggle_play(&mut self) {
         if self.paused && self.run_complete() {
@@ -504,6 +510,7 @@ impl eframe::App for RotorLabApp {
         self.mode_phase += dt;
         self.run_analyses();
         self.update_mode_shape();
+        self.spectrogram.set_top_speed(self.top_rotor_speed());
         if let Ok(r) = self.session.runner() {
             self.spectrogram.update(&ctx, r);
         }

@@ -4,10 +4,34 @@
 
 use super::colormap::viridis;
 use crate::runner::SimRunner;
-use egui_plot::{Legend, Line, Plot, PlotImage, PlotPoint};
+use egui_plot::{Legend, Line, Plot, PlotImage, PlotPoint, Text};
 
-/// Highest frequency shown, Hz.
-const F_MAX: f64 = 60.0;
+/// Highest frequency the view shows at most, Hz (the live spectrogram's Nyquist frequency).
+const F_CEILING: f64 = 100.0;
+/// Lowest top of the frequency axis, Hz.
+const F_FLOOR: f64 = 2.0;
+
+/// The top of the frequency axis for a rotor of `blades` blades turning at most at `omega_top`
+/// (rad/s): 15 % above the (N+1)/rev line at that speed, so that the 1/rev and N/rev lines and
+/// what lies between them fill the plot (everything a lesson is about is below it), within
+/// [`F_FLOOR`, `F_CEILING`] Hz.
+pub fn frequency_top(blades: usize, omega_top: f64) -> f64 {
+    let f = (blades as f64 + 1.0) * omega_top.abs() / std::f64::consts::TAU * 1.15;
+    if f.is_finite() {
+        f.clamp(F_FLOOR, F_CEILING)
+    } else {
+        F_CEILING
+    }
+}
+
+/// The colour of the k/rev order line: 1/rev orange, the blade-passage order cyan, others pink.
+fn order_color(k: u32, blades: u32) -> egui::Color32 {
+    match k {
+        1 => egui::Color32::from_rgb(255, 170, 60),
+        k if k == blades => egui::Color32::from_rgb(90, 220, 255),
+        _ => egui::Color32::from_rgb(255, 120, 200),
+    }
+}
 /// Colour range below the peak, dB.
 const DB_RANGE: f64 = 60.0;
 /// Most points an order line is drawn with.
@@ -20,6 +44,10 @@ pub struct SpectrogramView {
     extent: Option<([f64; 2], [f64; 2])>,
     /// Orders drawn as lines (multiples of the rotor speed).
     pub orders: Vec<u32>,
+    /// Blade count (the N of the N/rev line).
+    blades: u32,
+    /// Top of the frequency axis, Hz (see [`frequency_top`]).
+    pub f_max: f64,
     /// Amplitude of the 1/rev order in the newest column (signal units), for readouts and tests.
     pub one_per_rev: f64,
     /// Largest 1/rev amplitude seen in this run.
@@ -118,8 +146,9 @@ impl Palette {
 }
 
 impl SpectrogramView {
-    /// A view with order lines 1/rev and `blades`/rev.
-    pub fn new(blades: usize) -> Self {
+    /// A view with order lines 1/rev and `blades`/rev, its frequency axis fitted to a rotor
+    /// turning at most at `omega_top` rad/s.
+    pub fn new(blades: usize, omega_top: f64) -> Self {
         let mut orders = vec![1];
         if blades > 1 {
             orders.push(blades as u32);
@@ -129,10 +158,23 @@ impl SpectrogramView {
             revision: u64::MAX,
             extent: None,
             orders,
+            blades: blades as u32,
+            f_max: frequency_top(blades, omega_top),
             one_per_rev: 0.0,
             one_per_rev_max: 0.0,
             levels: ColumnLevels::default(),
             palette: Palette::default(),
+        }
+    }
+
+    /// Fits the frequency axis to a top rotor speed `omega_top` (rad/s), e.g. after the student
+    /// raised the set speed; the picture is rebuilt when the range changes.
+    pub fn set_top_speed(&mut self, omega_top: f64) {
+        let f = frequency_top(self.blades as usize, omega_top);
+        if f != self.f_max {
+            self.f_max = f;
+            self.revision = u64::MAX;
+            self.levels = ColumnLevels::default();
         }
     }
 
@@ -155,7 +197,7 @@ impl SpectrogramView {
         self.revision = live.revision;
         let stream = &live.stream;
         let df = stream.stft().config().sample_rate / stream.stft().config().fft_length as f64;
-        let bins = ((F_MAX / df).ceil() as usize + 1).min(stream.stft().config().bins());
+        let bins = ((self.f_max / df).ceil() as usize + 1).min(stream.stft().config().bins());
         let cols = stream.len();
         if cols == 0 || bins == 0 {
             self.extent = None;
@@ -234,7 +276,7 @@ impl SpectrogramView {
             .x_axis_label("time (s)")
             .y_axis_label("frequency (Hz)")
             .include_y(0.0)
-            .include_y(F_MAX)
+            .include_y(self.f_max)
             .show(ui, |plot_ui| {
                 if let (Some(texture), Some((tx, fy))) = (&self.texture, self.extent) {
                     // Unnamed: the legend lists the order lines only.
@@ -259,11 +301,27 @@ impl SpectrogramView {
                             .iter()
                             .filter_map(|&i| history.row(i))
                             .map(|r| [r[0], f64::from(k) * r[w] / std::f64::consts::TAU])
-                            .filter(|p| p[1] <= F_MAX)
+                            .filter(|p| p[1] <= self.f_max)
                             .collect();
+                        let colour = order_color(k, self.blades);
+                        let name = format!("{k}/rev");
+                        // Each line labelled on the line, at its newest point.
+                        if let Some(end) = pts.last() {
+                            plot_ui.text(
+                                Text::new(
+                                    "",
+                                    PlotPoint::new(end[0], end[1]),
+                                    egui::RichText::new(format!("{name} "))
+                                        .color(colour)
+                                        .strong(),
+                                )
+                                .anchor(egui::Align2::RIGHT_BOTTOM),
+                            );
+                        }
                         plot_ui.line(
-                            Line::new(format!("{k}/rev"), pts)
-                                .color(egui::Color32::from_rgba_unmultiplied(255, 255, 255, 150))
+                            Line::new(name, pts)
+                                .color(colour)
+                                .width(1.5)
                                 .style(egui_plot::LineStyle::dashed_loose()),
                         );
                     }
@@ -332,5 +390,22 @@ mod tests {
         assert_eq!(p.color(-2.0), viridis(0.0));
         assert_eq!(p.color(7.0), viridis(1.0));
         assert_eq!(p.color(f32::NAN), viridis(0.0));
+    }
+}
+
+#[cfg(test)]
+mod range_tests {
+    use super::*;
+
+    /// The axis ends 15 % above (N+1)/rev at the top speed: the seed rotor (N = 4, 44.4 rad/s)
+    /// gives 5 × 44.4 / 2π × 1.15 ≈ 40.6 Hz; Hammond's (N = 4, 21 rad/s) 19.2 Hz.
+    #[test]
+    fn the_frequency_axis_fits_the_rotor() {
+        let tau = std::f64::consts::TAU;
+        assert!((frequency_top(4, 44.4) - 5.0 * 44.4 / tau * 1.15).abs() < 1e-12);
+        assert!((frequency_top(4, 21.0) - 5.0 * 21.0 / tau * 1.15).abs() < 1e-12);
+        assert_eq!(frequency_top(4, 0.0), F_FLOOR);
+        assert_eq!(frequency_top(4, 1e6), F_CEILING);
+        assert_eq!(frequency_top(4, f64::NAN), F_CEILING);
     }
 }
