@@ -120,6 +120,9 @@ async function savedPng(page, name, file) {
     clickWidget(page, name),
   ]);
   await download.saveAs(file);
+  // The app says "Saved …" in the notice banner, which moves the layout down: let it settle
+  // before the next widget is looked up.
+  await page.waitForTimeout(500);
   const bytes = fs.readFileSync(file);
   const img = PNG.sync.read(bytes);
   return {
@@ -180,8 +183,10 @@ async function testBackend(base, backend, figures) {
     const plotRect = widget(p2, "plot");
     check(plot.name === "rotorlab-spinup-spectrogram.png" && plot.fits(plotRect, dpr) && plot.linked && plot.look.distinct > 20 && plot.look.dominantFraction < 0.97,
       `${backend.name}: Save plot as PNG downloads ${plot.name} (${plot.width}×${plot.height} px for a ${plotRect[2]}×${plotRect[3]} plot, ${plot.look.distinct} colours, link inside: ${plot.linked})`);
+    // The first save's notice banner moved the view: its rectangle now.
+    const viewNow = widget(await status(page), "view3d");
     const shot3d = await savedPng(page, "save-view-png", path.join(outDir, `${backend.name}-view.png`));
-    check(shot3d.name === "rotorlab-spinup-3d.png" && shot3d.fits(view, dpr) && shot3d.linked && shot3d.look.bladeLike > 200,
+    check(shot3d.name === "rotorlab-spinup-3d.png" && shot3d.fits(viewNow, dpr) && shot3d.linked && shot3d.look.bladeLike > 200,
       `${backend.name}: Save view as PNG downloads ${shot3d.name} (${shot3d.width}×${shot3d.height} px, ${shot3d.look.bladeLike} blade pixels)`);
     const errors = log.filter(isError);
     check(errors.length === 0, `${backend.name}: no console errors`, log.join("\n"));

@@ -295,3 +295,35 @@ fn play_after_the_end_runs_again() {
     h.run_steps(3);
     assert!(h.state().sim_time() > 0.0);
 }
+
+/// A bad link's notices show in a banner at the top, in plain words and readable numbers, each
+/// kept until dismissed.
+#[test]
+fn notices_show_in_a_banner_until_dismissed() {
+    let mut h = harness("#preset=no-such-preset&rotor.blade.mass=1e300&rotor.lag.damping=NaN");
+    h.run_steps(2);
+    let notices = h.state().notices().to_vec();
+    assert_eq!(notices.len(), 3, "{notices:?}");
+    assert!(notices.iter().any(|n| n.contains("1e300")), "{notices:?}");
+    assert!(
+        notices
+            .iter()
+            .all(|n| !n.contains("0000000000") && !n.contains("invalid type")),
+        "{notices:?}"
+    );
+    let top = h
+        .get_by_label_contains("no-such-preset")
+        .accesskit_node()
+        .bounding_box()
+        .expect("drawn");
+    assert!(top.y0 < 120.0, "the banner is at the top: {top:?}");
+    h.get_all_by_label("×")
+        .next()
+        .expect("a dismiss button")
+        .click();
+    h.run_steps(2);
+    assert_eq!(h.state().notices().len(), 2);
+    h.get_by_label("dismiss all").click();
+    h.run_steps(2);
+    assert!(h.state().notices().is_empty());
+}

@@ -14,6 +14,9 @@ impl RotorLabApp {
     /// Lays out the whole window.
     pub(crate) fn panels(&mut self, ui: &mut egui::Ui) {
         egui::Panel::top("top_bar").show(ui, |ui| self.top_bar(ui));
+        if !self.notices.is_empty() {
+            egui::Panel::top("notices").show(ui, |ui| self.notice_banner(ui));
+        }
         egui::Panel::left("side_panel")
             .resizable(true)
             .default_size(340.0)
@@ -177,18 +180,32 @@ impl RotorLabApp {
         egui::CollapsingHeader::new("Export")
             .default_open(false)
             .show(ui, |ui| self.exports(ui));
-        if !self.notices.is_empty() {
-            ui.separator();
-            let mut clear = false;
-            for n in &self.notices {
-                ui.colored_label(WARN, n);
-            }
-            if ui.small_button("dismiss").clicked() {
-                clear = true;
-            }
-            if clear {
-                self.notices.clear();
-            }
+    }
+
+    /// The notices (a bad link, a refused value, a saved file) in a banner under the top bar,
+    /// where they are seen: every one kept until it is dismissed.
+    fn notice_banner(&mut self, ui: &mut egui::Ui) {
+        let mut dismiss = None;
+        let mut dismiss_all = false;
+        for (i, n) in self.notices.iter().enumerate() {
+            ui.horizontal(|ui| {
+                if ui
+                    .small_button("×")
+                    .on_hover_text("Dismiss this notice")
+                    .clicked()
+                {
+                    dismiss = Some(i);
+                }
+                ui.add(egui::Label::new(egui::RichText::new(n).color(WARN)).wrap());
+            });
+        }
+        if self.notices.len() > 1 && ui.small_button("dismiss all").clicked() {
+            dismiss_all = true;
+        }
+        if dismiss_all {
+            self.notices.clear();
+        } else if let Some(i) = dismiss {
+            self.notices.remove(i);
         }
     }
 
