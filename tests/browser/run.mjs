@@ -207,6 +207,9 @@ async function testPageMessages(base) {
     await page.goto(base + "/#preset=no-such-preset&omega=fast", { waitUntil: "load" });
     const st = await waitReady(page);
     check(!st.pageError && /no-such-preset|omega/.test(st.last_error || ""), `bad link shows a message: ${st.last_error}`, log.join("\n"));
+    await page.waitForTimeout(500);
+    const hash = await page.evaluate(() => decodeURIComponent(location.hash));
+    check(/no-such-preset/.test(hash), `the bad link stays in the address bar until the student changes something (${hash})`);
     await page.close();
 
     // No WebGPU and no WebGL2.

@@ -160,6 +160,12 @@ impl RotorLabApp {
             plot_export: PlotExport::default(),
         };
         app.lesson_views();
+        if !app.notices.is_empty() {
+            // Keep the student's link in the address bar as they typed it, next to the notice
+            // that says what was wrong with it, until they change something: only then is it
+            // rewritten to the link of what the page shows.
+            app.last_fragment = app.url_state().to_fragment();
+        }
         app
     }
 
