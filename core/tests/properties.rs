@@ -10,8 +10,9 @@
 //! - Random body trees: ABA agrees with the mass matrix and RNEA (M q̈ + h = τ); without dampers
 //!   or external loads the energy is conserved.
 //!
-//! `PROPTEST_CASES` sets the number of cases (default 64 here: the test command runs a short
-//! bounded pass; a long run is `PROPTEST_CASES=5000 cargo test -p rotorlab-core --test properties`).
+//! `PROPTEST_CASES` sets the number of cases (default 64 from a fixed seed: the test command runs
+//! a short, repeatable pass; a long run is `PROPTEST_CASES=5000 cargo test -p rotorlab-core --test
+//! properties`, with `PROPTEST_RNG_SEED=N` for other cases).
 
 use nalgebra::{Matrix3, Vector3};
 use proptest::prelude::*;
@@ -24,14 +25,23 @@ use rotorlab::scenario::{Scenario, preset_names, preset_source};
 use rotorlab::signal::{Detrend, Scaling, Stft, StftConfig, Window};
 use rotorlab::spatial::{ForceVec, MotionVec, RigidInertia, Transform};
 
+/// 64 cases from a fixed seed, so that the test command is repeatable; `PROPTEST_CASES` and
+/// `PROPTEST_RNG_SEED` (any other seed) explore further.
 fn config() -> ProptestConfig {
     let cases = std::env::var("PROPTEST_CASES")
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(64);
+    let defaults = ProptestConfig::default();
+    let rng_seed = if std::env::var_os("PROPTEST_RNG_SEED").is_some() {
+        defaults.rng_seed
+    } else {
+        proptest::test_runner::RngSeed::Fixed(20_261_216)
+    };
     ProptestConfig {
         cases,
-        ..ProptestConfig::default()
+        rng_seed,
+        ..defaults
     }
 }
 

@@ -190,7 +190,12 @@ mod tests {
     }
 
     proptest::proptest! {
-        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(128))]
+        #![proptest_config(proptest::prelude::ProptestConfig {
+            cases: 128,
+            // Repeatable in the test command.
+            rng_seed: proptest::test_runner::RngSeed::Fixed(20_261_216),
+            ..proptest::prelude::ProptestConfig::default()
+        })]
 
         /// Any fragment parses (with messages), never panics, and what it parses to writes a
         /// fragment that parses back to the same state.
