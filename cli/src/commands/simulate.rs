@@ -173,52 +173,50 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     let mut collected: Vec<f64> = Vec::new();
     let mut speeds: Vec<f64> = Vec::new();
     let mut write_row =
-        |sim: &mut Simulation, csv: &mut csv::Writer<Box<dyn Write>>| -> Result<(), String> {
+        |sim: &mut Simulation, csv: &mut csv::Writer<Box<dyn Write>>| -> Result<(), RowError> {
             // A row is written whole and finite, or not at all.
             let time = sim.time();
-            sim.try_sample(&mut buf)
-                .map_err(|e| format!("the channels cannot be evaluated at t = {time:.4} s: {e}"))?;
+            sim.try_sample(&mut buf).map_err(|e| {
+                RowError::RunStopped(format!(
+                    "the channels cannot be evaluated at t = {time:.4} s: {e}"
+                ))
+            })?;
             if let Some(i) = buf.iter().position(|v| !v.is_finite()) {
-                return Err(format!(
+                return Err(RowError::RunStopped(format!(
                     "channel `{}` is {} at t = {time:.4} s: the run has left its physical \
                      meaning; the CSV ends at the row before",
                     names[i], buf[i]
-                ));
+                )));
             }
             record.clear();
             record.extend(buf.iter().map(|v| v.to_string()));
-            csv.write_record(&record).map_err(io)?;
+            csv.write_record(&record)
+                .map_err(|e| RowError::Output(io(e)))?;
             if let Some(i) = spectrogram_index {
                 collected.push(buf[i]);
                 speeds.push(buf[1]);
             }
             Ok(())
         };
-    write_row(&mut sim, &mut csv)?;
+    write_row(&mut sim, &mut csv).map_err(RowError::into_message)?;
     let mut failure = None;
     for k in 1..=steps {
         if let Err(e) = sim.step() {
-            let mut message = format!(
-                "the simulation stopped at t = {:.4} s (the CSV holds the run up to there): {e}",
-                sim.time()
-            );
-            if let Some(cause) = rotorlab::analysis::step_size_cause(&sim) {
-                message += &format!(". Likely cause: {cause}");
-            }
-            failure = Some(message);
+            failure = Some(with_cause(
+                &sim,
+                format!(
+                    "the simulation stopped at t = {:.4} s (the CSV holds the run up to there): {e}",
+                    sim.time()
+                ),
+            ));
             break;
         }
         if k % args.every as u64 == 0 {
             match write_row(&mut sim, &mut csv) {
                 Ok(()) => {}
-                Err(e) if e == crate::output::STDOUT_CLOSED => return Err(e),
-                Err(e) if e.starts_with("writing the CSV") => return Err(e),
-                Err(e) => {
-                    let mut message = format!("the simulation stopped: {e}");
-                    if let Some(cause) = rotorlab::analysis::step_size_cause(&sim) {
-                        message += &format!(". Likely cause: {cause}");
-                    }
-                    failure = Some(message);
+                Err(RowError::Output(e)) => return Err(e),
+                Err(RowError::RunStopped(e)) => {
+                    failure = Some(with_cause(&sim, format!("the simulation stopped: {e}")));
                     break;
                 }
             }
@@ -263,6 +261,30 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         )?;
     }
     Ok(())
+}
+
+/// Why a CSV row was not written.
+enum RowError {
+    /// Writing failed (a closed pipe is [`crate::output::STDOUT_CLOSED`]).
+    Output(String),
+    /// The run has left its meaning (channels not finite or not evaluable): it stops here.
+    RunStopped(String),
+}
+
+impl RowError {
+    fn into_message(self) -> String {
+        match self {
+            RowError::Output(m) | RowError::RunStopped(m) => m,
+        }
+    }
+}
+
+/// `message` about a stopped run, with the step-size cause when the step explains it.
+fn with_cause(sim: &Simulation, message: String) -> String {
+    match rotorlab::analysis::step_size_cause(sim) {
+        Some(cause) => format!("{message}. Likely cause: {cause}"),
+        None => message,
+    }
 }
 
 /// A CSV error in words; a closed pipe (`| head`) is [`crate::output::STDOUT_CLOSED`], which

@@ -304,8 +304,7 @@ pub fn campbell_sweeps(
     at: OperatingPoint,
 ) -> Result<(LocusSweepBox, Option<LocusSweepBox>), AnalysisError> {
     let sc = constant_speed(s)?;
-    let heli = Helicopter::new(&sc).map_err(scenario_err)?;
-    let nb = blade_count(&heli, RotorKind::Main);
+    let nb = sc.rotor.blade_count;
     let rotating: LocusSweepBox = Box::new(scenario_locus(
         &sc,
         spec.clone(),
