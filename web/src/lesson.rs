@@ -262,7 +262,7 @@ impl Lesson {
             Lesson::Modes => [
                 "Predict: a flap hinge with a spring: how does the flap frequency per rev change as Ω grows? And the lag frequency of a lag hinge with a spring and a damper?",
                 "Try: in the root-locus tab sweep the rotor speed (or the hinge spring, lag damper or offset), hover a root for its numbers, click one to pick its parameter value for the mode table. Open the fan diagram to compare the roots with the k/rev lines.",
-                "Explain: centrifugal stiffening gives ν_β² = 1 + e·S/I + K/(IΩ²) and ν_ζ² = e·S/I + K_ζ/(IΩ²): as Ω grows both spring terms fade, the flap root tends to just above 1/rev and the lag root to √(e·S/I) per rev, far below 1/rev for an articulated rotor. The lag damper moves the lag root left by c/(2I).",
+                "Explain: centrifugal stiffening gives ν_β² = 1 + e·S/I + K/(IΩ²) and ν_ζ² = e·S/I + K_ζ/(IΩ²): as Ω grows both spring terms fade, the flap root tends to just above 1/rev and the lag root to √(e·S/I) per rev, far below 1/rev for an articulated rotor. The lag damper moves the lag root left by c/(2I). Two lag roots move off these formulas, and their labels say why: the collective lag (all blades together) turns the light shaft against the speed loop, so it sits near 2/rev (\"collective lag + shaft\"); the progressive lag whirl moves the hub and the fuselage, which lifts it 18 % above the others (\"+ airframe\").",
             ],
             Lesson::GroundResonance => [
                 "Predict: the hub sits on springs (the landing gear). The regressive lag mode, seen from the fuselage at Ω(1 − ν_ζ), can meet a hub mode. What happens then without enough damping?",

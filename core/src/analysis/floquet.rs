@@ -330,6 +330,10 @@ fn analyze<S: Linearizable + ?Sized>(
         mode.re = re;
         if !fixed_dofs.is_empty() {
             mode.role = super::modes::lead_role(&vec_h, lambda, &fixed_dofs);
+            mode.blade_share = super::modes::blade_share(
+                &super::modes::participation(&vec_h, lambda, &fixed_dofs),
+                &fixed_dofs,
+            );
         }
         modes.push(FloquetMode {
             mode,

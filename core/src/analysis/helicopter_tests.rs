@@ -245,6 +245,91 @@ fn progressive_lag_rises_with_the_hub_in_plane_motion() {
     );
 }
 
+/// The modes lesson's labels name what a rotor mode moves besides the blades, and the page's
+/// "flap & lag only" filter keeps the coupled modes: the progressive lag whirl moves the hub (and
+/// with it the fuselage), and the collective lag turns the shaft against the speed loop, so that
+/// the shaft leads it. Removing each coupling (an immovable fuselage; a shaft of 1e9 kg·m²) brings
+/// back the plain blade mode at the blade's own root −c/(2I) ± i√(k/I − σ²).
+#[test]
+fn modes_lesson_labels_name_the_coupled_partners() {
+    let omega = 44.4;
+    let blade_view = |s: &Scenario| {
+        scenario_modes(
+            s,
+            OperatingPoint::Equilibrium,
+            Frame::RotatingFromMultiBlade,
+        )
+        .unwrap()
+        .modes
+    };
+    let find = |modes: &[crate::analysis::Mode], name: &str| {
+        modes
+            .iter()
+            .find(|m| m.im > 0.0 && m.label.starts_with(name))
+            .cloned()
+            .unwrap_or_else(|| {
+                panic!(
+                    "no {name} in {:?}",
+                    modes.iter().map(|m| &m.label).collect::<Vec<_>>()
+                )
+            })
+    };
+    let s = seed_rotor_with_paper_lag(&[]);
+    let modes = blade_view(&s);
+    let pro = find(&modes, "progressive lag");
+    assert!(
+        pro.label.starts_with("progressive lag + airframe "),
+        "{}",
+        pro.label
+    );
+    assert!(
+        1.0 - pro.blade_share >= crate::analysis::modes::PARTNER_SHARE,
+        "{}",
+        pro.blade_share
+    );
+    assert!(pro.is_rotor_mode());
+    let col = find(&modes, "collective lag");
+    assert!(
+        col.label.starts_with("collective lag + shaft "),
+        "{}",
+        col.label
+    );
+    assert_eq!(col.role, DofRole::Drive, "the shaft leads it");
+    assert!(col.is_rotor_mode(), "shown with the flap and lag roots");
+
+    // The blade's own lag root, from its hinge numbers.
+    let h = heli(&s);
+    let b = &h.rotor.blade;
+    let i = b.i_lag + b.mass * b.cg_radius.powi(2);
+    let k = h.rotor.lag.stiffness + h.rotor.hinge_offset * b.mass * b.cg_radius * omega * omega;
+    let sigma = h.rotor.lag.damping / (2.0 * i);
+    let own = C64::new(-sigma, (k / i - sigma * sigma).sqrt());
+
+    let fixed = seed_rotor_with_paper_lag(&[
+        ("fuselage.mass", "1e6"),
+        ("fuselage.ixx", "1e9"),
+        ("fuselage.iyy", "1e9"),
+        ("fuselage.izz", "1e9"),
+    ]);
+    let pro = find(&blade_view(&fixed), "progressive lag");
+    assert_eq!(pro.label, "progressive lag");
+    assert!(
+        (pro.eigenvalue() - own).norm() < 1e-3 * own.norm(),
+        "{} vs {own}",
+        pro.eigenvalue()
+    );
+
+    let stiff_shaft = seed_rotor_with_paper_lag(&[("rotor.hub_inertia", "1e9")]);
+    let col = find(&blade_view(&stiff_shaft), "collective lag");
+    assert_eq!(col.label, "collective lag");
+    assert_eq!(col.role, DofRole::Blade);
+    assert!(
+        (col.eigenvalue() - own).norm() < 1e-3 * own.norm(),
+        "{} vs {own}",
+        col.eigenvalue()
+    );
+}
+
 /// The reduced Coleman state matrix [x, y, ζ_c, ζ_s, rates] of the module documentation.
 fn reduced_coleman(s: &Scenario, omega: f64) -> DMatrix<f64> {
     let n = heli(s).rotor.blade_count as f64;
@@ -318,7 +403,7 @@ fn hammond_mbc_modes_contain_reduced_coleman_roots() {
     let reg: Vec<&Mode> = rep
         .modes
         .iter()
-        .filter(|m| m.label == "regressive lag")
+        .filter(|m| m.label.starts_with("regressive lag"))
         .collect();
     assert!(
         !reg.is_empty(),

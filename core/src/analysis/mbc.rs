@@ -346,10 +346,14 @@ fn cyclic_whirl(v: &[C64], lambda: C64, dofs: &[DofInfo], lead: usize, h: usize)
 
 /// The eigenvalue λ = σ ± iω_F of a multi-blade mode as seen on the blades: the same σ, and
 /// for a mode led by a harmonic-h cyclic coordinate the rotating-frame frequency |ω_f − hΩ|
-/// (ω_f the signed whirl frequency); collective, differential and non-rotor modes unchanged.
+/// (ω_f the signed whirl frequency); collective, differential and non-rotor modes unchanged. A
+/// coupled mode is read from its leading blade DOF when the blades hold enough of its energy
+/// (see [`super::modes::reading_dof`]), as its label is.
 pub fn rotating_frame_eigenvalue(v: &[C64], lambda: C64, dofs: &[DofInfo], omega: f64) -> C64 {
     let share = super::participation(v, lambda, dofs);
-    let Some(lead) = (0..dofs.len()).max_by(|&a, &b| share[a].total_cmp(&share[b])) else {
+    let mut order: Vec<usize> = (0..dofs.len()).collect();
+    order.sort_by(|&a, &b| share[b].total_cmp(&share[a]));
+    let Some(lead) = super::modes::reading_dof(&order, &share, dofs) else {
         return lambda;
     };
     let Some(MbcKind::Cos(h) | MbcKind::Sin(h)) = dofs[lead].mbc.as_ref().map(|m| m.kind) else {

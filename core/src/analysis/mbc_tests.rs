@@ -115,7 +115,7 @@ fn mbc_eigenvalues_solve_the_reduced_coleman_equations() {
     // ν = √(e/r); the regressive lag mode sits near Ω(1 − ν) in the fixed frame.
     let reg = modes
         .iter()
-        .filter(|m| m.label == "regressive lag")
+        .filter(|m| m.label.starts_with("regressive lag"))
         .map(|m| m.freq_rad_s)
         .collect::<Vec<_>>();
     let target = sys.omega * (1.0 - sys.nu_lag());

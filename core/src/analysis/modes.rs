@@ -48,6 +48,10 @@ pub struct Mode {
     /// The role of the DOF with the largest energy share (airframe, blade, drive, controller).
     #[serde(default)]
     pub role: DofRole,
+    /// Energy share of the blade DOFs, 0..1: a mode with at least [`ROTOR_MODE_SHARE`] is a
+    /// rotor mode even when a fuselage, stand or shaft DOF leads it.
+    #[serde(default)]
+    pub blade_share: f64,
 }
 
 impl Mode {
@@ -76,7 +80,14 @@ impl Mode {
             label,
             participation,
             role: DofRole::Airframe,
+            blade_share: 0.0,
         }
+    }
+
+    /// Whether this is a rotor mode: its blade DOFs hold at least [`ROTOR_MODE_SHARE`] of its
+    /// energy (the modes a "flap & lag only" view shows).
+    pub fn is_rotor_mode(&self) -> bool {
+        self.blade_share >= ROTOR_MODE_SHARE
     }
 
     /// The eigenvalue σ + iω.
@@ -119,10 +130,72 @@ pub fn participation(v: &[C64], lambda: C64, dofs: &[DofInfo]) -> Vec<f64> {
     e
 }
 
+/// Smallest energy share of a mode's blade DOFs for the mode to count as a rotor mode (named by
+/// its blade pattern and drawn on the page's "flap & lag only" plots) when a fuselage, stand or
+/// shaft DOF leads it: a coupled mode such as the collective lag on a free shaft (led by the hub
+/// rotation) or the regressive lag whirling the fuselage in roll.
+pub const ROTOR_MODE_SHARE: f64 = 0.15;
+
+/// Smallest energy share of the non-blade part of a rotor mode that its label names, as
+/// "progressive lag + airframe 9 %" (the lag whirl moving the hub) or "collective lag + shaft 80 %".
+pub const PARTNER_SHARE: f64 = 0.05;
+
+/// Total energy share of the blade DOFs (role [`DofRole::Blade`]) of `share`.
+pub fn blade_share(share: &[f64], dofs: &[DofInfo]) -> f64 {
+    dofs.iter()
+        .zip(share)
+        .filter(|(d, _)| d.role == DofRole::Blade)
+        .map(|(_, s)| s)
+        .sum()
+}
+
+/// The DOF a mode is read from: its leading DOF, or its leading blade DOF when that one is not
+/// the lead but the blades hold at least [`ROTOR_MODE_SHARE`] of the energy. `order` lists DOF
+/// indices by decreasing share.
+pub fn reading_dof(order: &[usize], share: &[f64], dofs: &[DofInfo]) -> Option<usize> {
+    let lead = *order.first()?;
+    if dofs[lead].role == DofRole::Blade || blade_share(share, dofs) < ROTOR_MODE_SHARE {
+        return Some(lead);
+    }
+    order
+        .iter()
+        .copied()
+        .find(|&j| dofs[j].role == DofRole::Blade)
+}
+
+/// The name of a non-blade role in a rotor mode's label.
+fn partner_name(role: DofRole) -> &'static str {
+    match role {
+        DofRole::Airframe => "airframe",
+        DofRole::Drive => "shaft",
+        DofRole::Controller => "controller",
+        DofRole::Blade => "blades",
+    }
+}
+
+/// The non-blade role with the largest total share of a mode and that share, if it reaches
+/// [`PARTNER_SHARE`].
+fn partner(share: &[f64], dofs: &[DofInfo]) -> Option<(DofRole, f64)> {
+    [DofRole::Airframe, DofRole::Drive, DofRole::Controller]
+        .into_iter()
+        .map(|r| {
+            let s: f64 = dofs
+                .iter()
+                .zip(share)
+                .filter(|(d, _)| d.role == r)
+                .map(|(_, s)| s)
+                .sum();
+            (r, s)
+        })
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .filter(|(_, s)| *s >= PARTNER_SHARE)
+}
+
 /// Label of a mode from its eigenvector: the blade-phase pattern when blade DOFs of one motion
 /// dominate and are shared by several blades, the fixed-frame multi-blade name when the DOFs are
-/// multi-blade coordinates, else the dominant DOF (or the two leading ones). `omega` is the rotor
-/// speed, rad/s.
+/// multi-blade coordinates, else the dominant DOF (or the two leading ones). A rotor mode (see
+/// [`reading_dof`]) whose fuselage, stand, shaft or controller share reaches [`PARTNER_SHARE`]
+/// names it: "progressive lag + airframe 9 %". `omega` is the rotor speed, rad/s.
 pub fn mode_label(
     v: &[C64],
     lambda: C64,
@@ -137,54 +210,70 @@ pub fn mode_label(
         .take(4)
         .map(|&j| (dofs[j].label.clone(), share[j]))
         .collect();
-    if order.is_empty() {
+    let Some(read) = reading_dof(&order, &share, dofs) else {
         return (String::from("state"), top);
+    };
+    if let Some(pattern) = blade_pattern(v, lambda, dofs, omega, read, &share) {
+        let label = match partner(&share, dofs) {
+            Some((role, s)) => format!("{pattern} + {} {:.0} %", partner_name(role), 100.0 * s),
+            None => pattern,
+        };
+        return (label, top);
     }
-    // Blade motion groups: (rotor, motion) → total share.
     let lead = &dofs[order[0]];
-    if let Some(l) = super::mbc::mbc_label(v, lambda, dofs, omega, order[0]) {
-        return (l, top);
-    }
-    if let Some(bd) = &lead.blade {
-        let group: Vec<usize> = (0..dofs.len())
-            .filter(|&j| {
-                dofs[j]
-                    .blade
-                    .as_ref()
-                    .is_some_and(|b| b.rotor == bd.rotor && b.motion == bd.motion)
-            })
-            .collect();
-        let gshare: f64 = group.iter().map(|&j| share[j]).sum();
-        let n = bd.n_blades;
-        if n >= 2 && gshare > 0.5 && share[order[0]] < 0.75 * gshare {
-            // Several blades move: name the blade-phase pattern.
-            let mut phi = vec![C64::new(0.0, 0.0); n];
-            for &j in &group {
-                if let Some(b) = &dofs[j].blade {
-                    phi[b.blade % n] = if lambda.im >= 0.0 {
-                        v[dofs[j].position]
-                    } else {
-                        v[dofs[j].position].conj()
-                    };
-                }
-            }
-            let pattern = dominant_blade_pattern(&phi);
-            let rotor = if bd.rotor == 0 {
-                String::new()
-            } else {
-                format!("rotor {} ", bd.rotor)
-            };
-            return (
-                format!("{rotor}{}", pattern_name(pattern, n, &bd.motion)),
-                top,
-            );
-        }
-    }
     let mut label = lead.label.clone();
     if order.len() > 1 && share[order[0]] < 0.5 && share[order[1]] > 0.25 {
         label = format!("{} + {}", lead.label, dofs[order[1]].label);
     }
     (label, top)
+}
+
+/// The blade pattern a mode read from DOF `read` shows: its multi-blade name, or the
+/// blade-phase pattern when several blades of one rotor and motion share the blades' energy;
+/// `None` when `read` is no blade DOF or one blade moves alone.
+fn blade_pattern(
+    v: &[C64],
+    lambda: C64,
+    dofs: &[DofInfo],
+    omega: f64,
+    read: usize,
+    share: &[f64],
+) -> Option<String> {
+    if let Some(l) = super::mbc::mbc_label(v, lambda, dofs, omega, read) {
+        return Some(l);
+    }
+    let bd = dofs[read].blade.as_ref()?;
+    let group: Vec<usize> = (0..dofs.len())
+        .filter(|&j| {
+            dofs[j]
+                .blade
+                .as_ref()
+                .is_some_and(|b| b.rotor == bd.rotor && b.motion == bd.motion)
+        })
+        .collect();
+    let gshare: f64 = group.iter().map(|&j| share[j]).sum();
+    let n = bd.n_blades;
+    if n < 2 || gshare <= 0.5 * blade_share(share, dofs) || share[read] >= 0.75 * gshare {
+        return None;
+    }
+    // Several blades move: name the blade-phase pattern.
+    let mut phi = vec![C64::new(0.0, 0.0); n];
+    for &j in &group {
+        if let Some(b) = &dofs[j].blade {
+            phi[b.blade % n] = if lambda.im >= 0.0 {
+                v[dofs[j].position]
+            } else {
+                v[dofs[j].position].conj()
+            };
+        }
+    }
+    let pattern = dominant_blade_pattern(&phi);
+    let rotor = if bd.rotor == 0 {
+        String::new()
+    } else {
+        format!("rotor {} ", bd.rotor)
+    };
+    Some(format!("{rotor}{}", pattern_name(pattern, n, &bd.motion)))
 }
 
 /// Index n of the largest blade-DFT component Σ_k φ_k e^{−i 2π n k/N}.
@@ -293,6 +382,7 @@ pub fn mode_from_eigenvector(
     };
     let mut mode = Mode::from_eigenvalue(shown, omega, label, part);
     mode.role = lead_role(v, lambda, dofs);
+    mode.blade_share = blade_share(&participation(v, lambda, dofs), dofs);
     mode
 }
 

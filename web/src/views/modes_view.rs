@@ -78,10 +78,11 @@ fn has_word(label: &str, word: &str) -> bool {
         .any(|w| w.eq_ignore_ascii_case(word))
 }
 
-/// Whether `m` is a blade mode: led by a blade hinge or a multi-blade coordinate of them (its
-/// typed role, not its label).
+/// Whether `m` is a rotor mode: its blade hinges (or multi-blade coordinates of them) hold
+/// enough of its energy (typed roles, not its label), so that a collective lag led by the shaft
+/// or a regressive lag led by the fuselage roll is shown with the flap and lag roots.
 pub(crate) fn is_rotor_mode(m: &Mode) -> bool {
-    m.role == DofRole::Blade
+    m.is_rotor_mode()
 }
 
 /// Whether `m` is a beam mode of the twin rotor: led by its pitch or yaw (the airframe), not by

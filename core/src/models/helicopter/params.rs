@@ -463,11 +463,11 @@ pub struct TailRotor {
     pub enabled: bool,
     /// Tail-to-main speed ratio (paper 000 Table 1: 5.25), –.
     pub gearing: f64,
-    /// Hub position in fuselage axes from the CG, m (x, negative behind).
+    /// Hub position in fuselage axes from the CG, m (x, negative behind; default −6.0, Table 1).
     pub x: f64,
     /// Hub position, y (the shaft points along +y), m.
     pub y: f64,
-    /// Hub position, z, m.
+    /// Hub position, z, m (default 1.72: paper 000 Table 1 "1.7x", the Bo105 of Padfield).
     pub z: f64,
     /// Number of blades.
     pub blade_count: usize,
@@ -503,7 +503,7 @@ impl Default for TailRotor {
             gearing: 5.25,
             x: -6.0,
             y: 0.3,
-            z: 1.7,
+            z: 1.72,
             blade_count: 2,
             hub_mass: 5.0,
             hub_inertia: 0.05,
