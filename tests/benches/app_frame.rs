@@ -46,7 +46,7 @@ fn measure(lesson: Lesson, speed: &str) -> (f64, f64, f64) {
 
 fn main() {
     println!("lesson                     speed  frame CPU median   p95     real-time factor");
-    for lesson in Lesson::ALL {
+    for lesson in Lesson::all() {
         for speed in ["1", "10", "max"] {
             let (median, p95, rtf) = measure(lesson, speed);
             println!(

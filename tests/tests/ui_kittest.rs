@@ -43,7 +43,7 @@ fn pause_play_step_and_reset_drive_simulated_time() {
 
     h.get_by_label("Step").click();
     h.run_steps(1);
-    let dt = rotorlab::scenario::Scenario::preset(Lesson::SpinUp.preset())
+    let dt = rotorlab::scenario::Scenario::preset(Lesson::default().preset())
         .unwrap()
         .run
         .dt;
@@ -140,12 +140,12 @@ fn keyboard_space_toggles_pause_and_r_resets() {
 fn lesson_picker_opens_the_lesson_and_its_preset() {
     let mut h = harness("");
     h.run_steps(2);
-    assert_eq!(h.state().lesson(), Lesson::SpinUp);
+    assert_eq!(h.state().lesson(), Lesson::default());
     h.get_by_label("Lesson").click();
     h.run_steps(2);
-    h.get_by_label(Lesson::GroundResonance.title()).click();
+    h.get_by_label(Lesson::from_id("ground-resonance").unwrap().title()).click();
     h.run_steps(2);
-    assert_eq!(h.state().lesson(), Lesson::GroundResonance);
+    assert_eq!(h.state().lesson(), Lesson::from_id("ground-resonance").unwrap());
     assert_eq!(h.state().preset(), "hammond-gr");
 }
 
@@ -218,7 +218,7 @@ fn a_link_reproduces_the_scenario() {
 fn bad_link_falls_back_to_the_default_with_a_notice() {
     let mut h = harness("#preset=no-such-preset&omega=fast");
     h.run_steps(2);
-    assert_eq!(h.state().preset(), Lesson::SpinUp.preset());
+    assert_eq!(h.state().preset(), Lesson::default().preset());
     assert_eq!(h.state().notices().len(), 2, "{:?}", h.state().notices());
     h.get_by_label_contains("no-such-preset");
     let mut h = harness("#rotor.blades.1.mass=-3");

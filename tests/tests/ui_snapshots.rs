@@ -40,7 +40,7 @@ fn harness_saving(
 #[test]
 fn every_lesson_window_matches_its_snapshot() {
     let mut failures = Vec::new();
-    for lesson in Lesson::ALL {
+    for lesson in Lesson::all() {
         let mut h = harness(&format!("lesson={}", lesson.id()));
         h.run_steps(20);
         if let Err(e) = h.try_snapshot(format!("lesson-{}", lesson.id())) {

@@ -6,7 +6,7 @@
 //! loop under a CPU budget so the UI keeps its frame rate; long analyses run a slice per frame.
 //! The panels are drawn in `app_panels.rs`.
 
-use crate::helicopter_scene::{self, HelicopterScene};
+use crate::helicopter::scene::{self as helicopter_scene, HelicopterScene};
 use crate::lesson::{Lesson, Tab};
 use crate::mode_shape::ModeShape;
 use crate::plot_export::PlotExport;
@@ -212,13 +212,9 @@ impl RotorLabApp {
             }) as f32
         };
         self.camera = OrbitCamera::framing(radius);
-        self.exaggeration = match lesson {
-            Lesson::SpinUp | Lesson::HingeOffset | Lesson::LagCg => 20.0,
-            _ => 1.0,
-        };
-        let gr = lesson == Lesson::GroundResonance;
-        self.views.campbell =
-            CampbellView::new(if gr { 4.0 } else { 5.0 }, if gr { 40.0 } else { 50.0 }, gr);
+        self.exaggeration = lesson.spec().exaggeration;
+        let (from, to, fixed_frame) = lesson.spec().fan;
+        self.views.campbell = CampbellView::new(from, to, fixed_frame);
         self.views.modes = ModesView::for_scenario(self.session.scenario());
         self.mode_shape = None;
         self.views.stability = StabilityView::default();

@@ -3,7 +3,8 @@
 
 use crate::app::{RotorLabApp, SPEEDS};
 use crate::lesson::{Lesson, Tab};
-use crate::params::{self, BLADE_COLUMNS, Group, all_params};
+use crate::helicopter::panel::BLADE_COLUMNS;
+use crate::params::{self, Group, all_params};
 use crate::plot_export::ExportTarget;
 use crate::render::{SceneCallback, SceneFrame};
 
@@ -147,7 +148,7 @@ impl RotorLabApp {
             .selected_text(lesson.title())
             .width(230.0)
             .show_ui(ui, |ui| {
-                for l in Lesson::ALL {
+                for l in Lesson::all() {
                     ui.selectable_value(&mut lesson, l, l.title());
                 }
             })
@@ -673,7 +674,7 @@ fn format_value(v: f64) -> String {
 }
 
 fn blade_color32(k: usize) -> egui::Color32 {
-    let c = crate::helicopter_scene::BLADE_COLORS[k % crate::helicopter_scene::BLADE_COLORS.len()];
+    let c = crate::helicopter::scene::BLADE_COLORS[k % crate::helicopter::scene::BLADE_COLORS.len()];
     egui::Color32::from_rgb(
         (c[0] * 255.0) as u8,
         (c[1] * 255.0) as u8,

@@ -5,7 +5,7 @@
 
 mod app;
 mod app_panels;
-pub mod helicopter_scene;
+pub mod helicopter;
 mod history;
 pub mod lesson;
 mod mode_shape;
@@ -22,6 +22,6 @@ mod views;
 mod web_entry;
 
 pub use app::{AppOptions, FileSaver, RotorLabApp, UrlSink};
-pub use helicopter_scene::{BLADE_COLORS, HelicopterScene};
+pub use helicopter::scene::{BLADE_COLORS, HelicopterScene};
 pub use runner::{SimRunner, Speed};
 pub use url_state::UrlState;

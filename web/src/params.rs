@@ -1,6 +1,6 @@
 //! The parameters a student can change in the side panel: each is a dotted scenario key with a
 //! label, a unit and a slider range (a teaching range inside the range the scenario validation
-//! allows). Per-blade parameters form the blade table used to teach unbalance.
+//! allows). Each model pack lists its own (`helicopter::panel`, `twin_rotor::panel`).
 
 /// Which group of the side panel a parameter sits in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -87,205 +87,13 @@ pub(crate) const fn p(
     }
 }
 
-/// Every model's panel parameters: the helicopter's [`PARAMS`] and the twin-rotor system's. A
-/// scenario that lacks a key (a stand has no fuselage mass, a TRMS no rotor speed) does not show
-/// it.
+/// Every model pack's panel parameters. A scenario that lacks a key (a stand has no fuselage
+/// mass, a TRMS no rotor speed) does not show it. A model adds its pack's list here.
 pub fn all_params() -> impl Iterator<Item = &'static ParamSpec> {
-    PARAMS.iter().chain(crate::twin_rotor::panel::PARAMS)
+    crate::helicopter::panel::PARAMS
+        .iter()
+        .chain(crate::twin_rotor::panel::PARAMS)
 }
-
-/// The helicopter's scalar parameters, by group. A preset that lacks a key (a stand has no
-/// fuselage mass) simply does not show it.
-pub const PARAMS: &[ParamSpec] = &[
-    p(
-        "rotor.speed.omega_set",
-        "Rotor speed Ω",
-        "rad/s",
-        0.0,
-        60.0,
-        false,
-        Group::Rotor,
-    ),
-    p(
-        "rotor.speed.alpha",
-        "Spin-up rate α",
-        "rad/s²",
-        0.0,
-        10.0,
-        false,
-        Group::Rotor,
-    ),
-    p(
-        "rotor.hinge_offset",
-        "Hinge offset e",
-        "m",
-        0.0,
-        1.0,
-        false,
-        Group::Rotor,
-    ),
-    p(
-        "rotor.collective",
-        "Collective pitch",
-        "rad",
-        -0.2,
-        0.3,
-        false,
-        Group::Rotor,
-    ),
-    p(
-        "rotor.flap.stiffness",
-        "Flap spring",
-        "N·m/rad",
-        0.0,
-        1e6,
-        false,
-        Group::Hinges,
-    ),
-    p(
-        "rotor.flap.damping",
-        "Flap damper",
-        "N·m·s/rad",
-        0.0,
-        1e4,
-        false,
-        Group::Hinges,
-    ),
-    p(
-        "rotor.lag.stiffness",
-        "Lag spring",
-        "N·m/rad",
-        0.0,
-        1e6,
-        false,
-        Group::Hinges,
-    ),
-    p(
-        "rotor.lag.damping",
-        "Lag damper",
-        "N·m·s/rad",
-        0.0,
-        2e4,
-        false,
-        Group::Hinges,
-    ),
-    p(
-        "fuselage.mass",
-        "Fuselage mass",
-        "kg",
-        100.0,
-        10_000.0,
-        false,
-        Group::Fuselage,
-    ),
-    p(
-        "stand.stiffness_x",
-        "Stand spring x",
-        "N/m",
-        1e4,
-        1e7,
-        true,
-        Group::Fuselage,
-    ),
-    p(
-        "stand.stiffness_y",
-        "Stand spring y",
-        "N/m",
-        1e4,
-        1e7,
-        true,
-        Group::Fuselage,
-    ),
-    p(
-        "stand.damping_x",
-        "Stand damper x",
-        "N·s/m",
-        0.0,
-        2e5,
-        false,
-        Group::Fuselage,
-    ),
-    p(
-        "stand.damping_y",
-        "Stand damper y",
-        "N·s/m",
-        0.0,
-        2e5,
-        false,
-        Group::Fuselage,
-    ),
-    p(
-        "rotor.speed.kp",
-        "Speed PID kp",
-        "N·m·s/rad",
-        0.0,
-        1e7,
-        false,
-        Group::Control,
-    ),
-    p(
-        "rotor.speed.ki",
-        "Speed PID ki",
-        "N·m/rad",
-        0.0,
-        1e8,
-        false,
-        Group::Control,
-    ),
-];
-
-/// A column of the per-blade table: the field of `rotor.blades.N.<field>`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct BladeColumn {
-    /// Field name after `rotor.blades.N.`.
-    pub field: &'static str,
-    /// Column heading.
-    pub label: &'static str,
-    /// Unit.
-    pub unit: &'static str,
-    /// Smallest accepted value (the scenario validation has the last word).
-    pub min: f64,
-    /// Largest accepted value.
-    pub max: f64,
-    /// Drag speed per pixel.
-    pub speed: f64,
-}
-
-/// Columns of the blade table.
-pub const BLADE_COLUMNS: &[BladeColumn] = &[
-    BladeColumn {
-        field: "mass",
-        label: "mass",
-        unit: "kg",
-        min: 0.1,
-        max: 1000.0,
-        speed: 0.05,
-    },
-    BladeColumn {
-        field: "cg_radius",
-        label: "CG radius",
-        unit: "m",
-        min: 0.0,
-        max: 20.0,
-        speed: 0.005,
-    },
-    BladeColumn {
-        field: "flap0",
-        label: "flap₀",
-        unit: "rad",
-        min: -0.5,
-        max: 0.5,
-        speed: 0.001,
-    },
-    BladeColumn {
-        field: "lag_damping",
-        label: "lag damper",
-        unit: "N·m·s/rad",
-        min: 0.0,
-        max: 1e5,
-        speed: 10.0,
-    },
-];
 
 /// Parses typed entry: a number, optionally followed by the unit. Returns the value or a reason
 /// that names the parameter and the accepted range.
@@ -334,7 +142,7 @@ mod tests {
             );
             assert!(spec.min < spec.max);
         }
-        for col in BLADE_COLUMNS {
+        for col in crate::helicopter::panel::BLADE_COLUMNS {
             let key = format!("rotor.blades.1.{}", col.field);
             assert!(scenarios[0].get(&key).is_ok(), "{key}");
         }

@@ -31,7 +31,7 @@ impl UrlState {
     /// found, each one sentence naming the key and what was wrong. Values of scenario keys are
     /// checked later, when the scenario is built.
     pub fn parse(fragment: &str, is_preset: impl Fn(&str) -> bool) -> (Self, Vec<String>) {
-        let mut lesson = Lesson::ALL[0];
+        let mut lesson = Lesson::default();
         let mut preset: Option<String> = None;
         let mut overrides = Vec::new();
         let mut debug_panic = false;
@@ -49,7 +49,7 @@ impl UrlState {
                     Some(l) => lesson = l,
                     None => problems.push(format!(
                         "Unknown lesson \"{value}\" in the link; opening \"{}\".",
-                        Lesson::ALL[0].title()
+                        Lesson::default().title()
                     )),
                 },
                 "preset" => {
@@ -143,7 +143,7 @@ mod tests {
     #[test]
     fn round_trip() {
         let s = UrlState {
-            lesson: Lesson::GroundResonance,
+            lesson: Lesson::of(&crate::helicopter::lessons::GROUND_RESONANCE),
             preset: "hammond-gr".into(),
             overrides: vec![
                 ("rotor.lag.damping".into(), "1000".into()),
@@ -163,14 +163,14 @@ mod tests {
         assert!(problems.is_empty());
         assert_eq!(s.preset, "hammond-gr");
         let (s, _) = parse("");
-        assert_eq!(s.lesson, Lesson::SpinUp);
-        assert_eq!(s.preset, Lesson::SpinUp.preset());
+        assert_eq!(s.lesson, Lesson::default());
+        assert_eq!(s.preset, Lesson::default().preset());
     }
 
     #[test]
     fn bad_input_falls_back_with_a_message() {
         let (s, problems) = parse("#lesson=nope&preset=no-such&omega=abc&zoom=3");
-        assert_eq!(s.lesson, Lesson::SpinUp);
+        assert_eq!(s.lesson, Lesson::default());
         assert_eq!(s.preset, "seed-spinup");
         assert!(s.overrides.is_empty());
         assert_eq!(problems.len(), 4, "{problems:?}");

@@ -1,5 +1,54 @@
-//! The texts and settings of the twin-rotor lessons (predict → try → explain). The physics is in
-//! `docs/model.md` §7b.
+//! The twin-rotor lessons (predict → try → explain): presets, texts and the views that show each
+//! point. The physics is in `docs/model.md` §7b.
+
+use crate::lesson::{LessonSpec, Tab};
+use rotorlab::scenario::ModelKind;
+
+/// The twin-rotor lessons, in teaching order.
+pub const LESSONS: &[LessonSpec] = &[PID, COUPLING];
+
+/// Pitch equilibrium and PID tuning (paper 002 §2).
+pub const PID: LessonSpec = LessonSpec {
+    id: "trms-pid",
+    title: "6 · Twin rotor: pitch and PID",
+    model: ModelKind::TwinRotor,
+    preset: "trms-pid",
+    tabs: &[Tab::TimeHistory, Tab::RootLocus],
+    // The spectrogram tab is not offered for the rig; its channel is the pitch.
+    spectrogram_channel: "pitch",
+    settings: &[],
+    key_params: &[
+        "control.pitch.kp",
+        "control.pitch.ki",
+        "control.pitch.kd",
+        "control.main_voltage",
+    ],
+    plotted_channels: &["pitch", "pitch_ref", "main_voltage"],
+    text: PID_TEXT,
+    exaggeration: 1.0,
+    fan: (5.0, 50.0, false),
+};
+
+/// Cross-coupling and decoupling.
+pub const COUPLING: LessonSpec = LessonSpec {
+    id: "trms-coupling",
+    title: "7 · Twin rotor: cross-coupling",
+    model: ModelKind::TwinRotor,
+    preset: "trms-pid",
+    tabs: &[Tab::TimeHistory, Tab::RootLocus],
+    spectrogram_channel: "pitch",
+    settings: &[],
+    key_params: &[
+        "control.decoupling",
+        "control.tail_voltage",
+        "control.yaw.kp",
+        "control.pitch.step",
+    ],
+    plotted_channels: &["pitch", "yaw", "tail_voltage"],
+    text: COUPLING_TEXT,
+    exaggeration: 1.0,
+    fan: (5.0, 50.0, false),
+};
 
 /// "Pitch equilibrium and PID tuning".
 pub const PID_TEXT: [&str; 3] = [

@@ -1,0 +1,198 @@
+//! The helicopter's parameters in the side panel (teaching slider ranges inside the ranges the
+//! scenario validation allows), and the per-blade table used to teach unbalance.
+
+use crate::params::{Group, ParamSpec, p};
+
+/// The helicopter's scalar parameters, by group. A preset that lacks a key (a stand has no
+/// fuselage mass) simply does not show it.
+pub const PARAMS: &[ParamSpec] = &[
+    p(
+        "rotor.speed.omega_set",
+        "Rotor speed Ω",
+        "rad/s",
+        0.0,
+        60.0,
+        false,
+        Group::Rotor,
+    ),
+    p(
+        "rotor.speed.alpha",
+        "Spin-up rate α",
+        "rad/s²",
+        0.0,
+        10.0,
+        false,
+        Group::Rotor,
+    ),
+    p(
+        "rotor.hinge_offset",
+        "Hinge offset e",
+        "m",
+        0.0,
+        1.0,
+        false,
+        Group::Rotor,
+    ),
+    p(
+        "rotor.collective",
+        "Collective pitch",
+        "rad",
+        -0.2,
+        0.3,
+        false,
+        Group::Rotor,
+    ),
+    p(
+        "rotor.flap.stiffness",
+        "Flap spring",
+        "N·m/rad",
+        0.0,
+        1e6,
+        false,
+        Group::Hinges,
+    ),
+    p(
+        "rotor.flap.damping",
+        "Flap damper",
+        "N·m·s/rad",
+        0.0,
+        1e4,
+        false,
+        Group::Hinges,
+    ),
+    p(
+        "rotor.lag.stiffness",
+        "Lag spring",
+        "N·m/rad",
+        0.0,
+        1e6,
+        false,
+        Group::Hinges,
+    ),
+    p(
+        "rotor.lag.damping",
+        "Lag damper",
+        "N·m·s/rad",
+        0.0,
+        2e4,
+        false,
+        Group::Hinges,
+    ),
+    p(
+        "fuselage.mass",
+        "Fuselage mass",
+        "kg",
+        100.0,
+        10_000.0,
+        false,
+        Group::Fuselage,
+    ),
+    p(
+        "stand.stiffness_x",
+        "Stand spring x",
+        "N/m",
+        1e4,
+        1e7,
+        true,
+        Group::Fuselage,
+    ),
+    p(
+        "stand.stiffness_y",
+        "Stand spring y",
+        "N/m",
+        1e4,
+        1e7,
+        true,
+        Group::Fuselage,
+    ),
+    p(
+        "stand.damping_x",
+        "Stand damper x",
+        "N·s/m",
+        0.0,
+        2e5,
+        false,
+        Group::Fuselage,
+    ),
+    p(
+        "stand.damping_y",
+        "Stand damper y",
+        "N·s/m",
+        0.0,
+        2e5,
+        false,
+        Group::Fuselage,
+    ),
+    p(
+        "rotor.speed.kp",
+        "Speed PID kp",
+        "N·m·s/rad",
+        0.0,
+        1e7,
+        false,
+        Group::Control,
+    ),
+    p(
+        "rotor.speed.ki",
+        "Speed PID ki",
+        "N·m/rad",
+        0.0,
+        1e8,
+        false,
+        Group::Control,
+    ),
+];
+
+/// A column of the per-blade table: the field of `rotor.blades.N.<field>`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BladeColumn {
+    /// Field name after `rotor.blades.N.`.
+    pub field: &'static str,
+    /// Column heading.
+    pub label: &'static str,
+    /// Unit.
+    pub unit: &'static str,
+    /// Smallest accepted value (the scenario validation has the last word).
+    pub min: f64,
+    /// Largest accepted value.
+    pub max: f64,
+    /// Drag speed per pixel.
+    pub speed: f64,
+}
+
+/// Columns of the blade table.
+pub const BLADE_COLUMNS: &[BladeColumn] = &[
+    BladeColumn {
+        field: "mass",
+        label: "mass",
+        unit: "kg",
+        min: 0.1,
+        max: 1000.0,
+        speed: 0.05,
+    },
+    BladeColumn {
+        field: "cg_radius",
+        label: "CG radius",
+        unit: "m",
+        min: 0.0,
+        max: 20.0,
+        speed: 0.005,
+    },
+    BladeColumn {
+        field: "flap0",
+        label: "flap₀",
+        unit: "rad",
+        min: -0.5,
+        max: 0.5,
+        speed: 0.001,
+    },
+    BladeColumn {
+        field: "lag_damping",
+        label: "lag damper",
+        unit: "N·m·s/rad",
+        min: 0.0,
+        max: 1e5,
+        speed: 10.0,
+    },
+];
+
