@@ -143,9 +143,13 @@ fn lesson_picker_opens_the_lesson_and_its_preset() {
     assert_eq!(h.state().lesson(), Lesson::default());
     h.get_by_label("Lesson").click();
     h.run_steps(2);
-    h.get_by_label(Lesson::from_id("ground-resonance").unwrap().title()).click();
+    h.get_by_label(Lesson::from_id("ground-resonance").unwrap().title())
+        .click();
     h.run_steps(2);
-    assert_eq!(h.state().lesson(), Lesson::from_id("ground-resonance").unwrap());
+    assert_eq!(
+        h.state().lesson(),
+        Lesson::from_id("ground-resonance").unwrap()
+    );
     assert_eq!(h.state().preset(), "hammond-gr");
 }
 

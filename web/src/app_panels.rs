@@ -2,8 +2,8 @@
 //! exports) and the central area (3D view and plot tabs).
 
 use crate::app::{RotorLabApp, SPEEDS};
-use crate::lesson::{Lesson, Tab};
 use crate::helicopter::panel::BLADE_COLUMNS;
+use crate::lesson::{Lesson, Tab};
 use crate::params::{self, Group, all_params};
 use crate::plot_export::ExportTarget;
 use crate::render::{SceneCallback, SceneFrame};
@@ -674,7 +674,8 @@ fn format_value(v: f64) -> String {
 }
 
 fn blade_color32(k: usize) -> egui::Color32 {
-    let c = crate::helicopter::scene::BLADE_COLORS[k % crate::helicopter::scene::BLADE_COLORS.len()];
+    let c =
+        crate::helicopter::scene::BLADE_COLORS[k % crate::helicopter::scene::BLADE_COLORS.len()];
     egui::Color32::from_rgb(
         (c[0] * 255.0) as u8,
         (c[1] * 255.0) as u8,

@@ -277,11 +277,7 @@ fn modes_lesson_labels_name_the_coupled_partners() {
     let s = seed_rotor_with_paper_lag(&[]);
     let modes = blade_view(&s);
     let pro = find(&modes, "progressive lag");
-    assert!(
-        pro.label.starts_with("progressive lag + airframe "),
-        "{}",
-        pro.label
-    );
+    assert_eq!(pro.label, "progressive lag + airframe");
     assert!(
         1.0 - pro.blade_share >= crate::analysis::modes::PARTNER_SHARE,
         "{}",
@@ -289,11 +285,7 @@ fn modes_lesson_labels_name_the_coupled_partners() {
     );
     assert!(pro.is_rotor_mode());
     let col = find(&modes, "collective lag");
-    assert!(
-        col.label.starts_with("collective lag + shaft "),
-        "{}",
-        col.label
-    );
+    assert_eq!(col.label, "collective lag + shaft");
     assert_eq!(col.role, DofRole::Drive, "the shaft leads it");
     assert!(col.is_rotor_mode(), "shown with the flap and lag roots");
 

@@ -136,8 +136,10 @@ pub fn participation(v: &[C64], lambda: C64, dofs: &[DofInfo]) -> Vec<f64> {
 /// rotation) or the regressive lag whirling the fuselage in roll.
 pub const ROTOR_MODE_SHARE: f64 = 0.15;
 
-/// Smallest energy share of the non-blade part of a rotor mode that its label names, as
-/// "progressive lag + airframe 9 %" (the lag whirl moving the hub) or "collective lag + shaft 80 %".
+/// Smallest energy share of the non-blade part of a rotor mode for its label to name that part,
+/// as "progressive lag + airframe" (the lag whirl moving the hub) or "collective lag + shaft" (its
+/// share is in [`Mode::blade_share`] and the participation list, not in the label, so that a
+/// sweep's roots keep one name).
 pub const PARTNER_SHARE: f64 = 0.05;
 
 /// Total energy share of the blade DOFs (role [`DofRole::Blade`]) of `share`.
@@ -195,7 +197,7 @@ fn partner(share: &[f64], dofs: &[DofInfo]) -> Option<(DofRole, f64)> {
 /// dominate and are shared by several blades, the fixed-frame multi-blade name when the DOFs are
 /// multi-blade coordinates, else the dominant DOF (or the two leading ones). A rotor mode (see
 /// [`reading_dof`]) whose fuselage, stand, shaft or controller share reaches [`PARTNER_SHARE`]
-/// names it: "progressive lag + airframe 9 %". `omega` is the rotor speed, rad/s.
+/// names it: "progressive lag + airframe". `omega` is the rotor speed, rad/s.
 pub fn mode_label(
     v: &[C64],
     lambda: C64,
@@ -215,7 +217,7 @@ pub fn mode_label(
     };
     if let Some(pattern) = blade_pattern(v, lambda, dofs, omega, read, &share) {
         let label = match partner(&share, dofs) {
-            Some((role, s)) => format!("{pattern} + {} {:.0} %", partner_name(role), 100.0 * s),
+            Some((role, _)) => format!("{pattern} + {}", partner_name(role)),
             None => pattern,
         };
         return (label, top);

@@ -195,4 +195,3 @@ pub const BLADE_COLUMNS: &[BladeColumn] = &[
         speed: 10.0,
     },
 ];
-
