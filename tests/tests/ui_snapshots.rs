@@ -2,7 +2,9 @@
 //! Mesa lavapipe without a GPU), so a change to any panel, the 3D view or a plot shows up as an
 //! image difference. The clock is mocked (always 0 ms), so analyses complete in their first frame
 //! and the simulation advances exactly one frame's time per step: the images are deterministic.
-//! Update the images with `UPDATE_SNAPSHOTS=1 cargo test -p rotorlab-tests --test ui_snapshots`
+//! Update the images with `UPDATE_SNAPSHOTS=1 cargo test --workspace --test ui_snapshots` (with
+//! the workspace's features, as the test command builds it: `-p rotorlab-tests` alone unifies
+//! features differently and a few pixels of the ground-resonance rotor move)
 //! and look at them (tests/tests/snapshots/*.png) before committing.
 
 use egui_kittest::Harness;
