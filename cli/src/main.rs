@@ -19,6 +19,14 @@ struct Cli {
 enum Command {
     /// Lists the built-in presets.
     Presets,
+    /// Prints a model's parameter table: every key with its unit, allowed range and meaning.
+    Params {
+        /// The model's section name: `helicopter` or `twin_rotor`.
+        model: String,
+        /// Print JSON rows instead of Markdown tables.
+        #[arg(long)]
+        json: bool,
+    },
     /// Spectrogram (STFT), order lines and order tracking of one channel of a run CSV.
     Spectrogram(commands::spectrogram::SpectrogramArgs),
     /// Prints a built-in preset's TOML.
@@ -58,6 +66,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Presets => commands::presets::run(),
+        Command::Params { model, json } => commands::params::run(&model, json),
         Command::Spectrogram(args) => commands::spectrogram::run(&args),
         Command::Show { preset, full } => commands::show::run(&preset, full),
         Command::Simulate(args) => commands::simulate::run(&args),

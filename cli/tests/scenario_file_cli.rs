@@ -92,3 +92,41 @@ fn a_complete_file_and_a_file_extending_a_preset_run() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("unknown preset `no-such`"), "{err}");
 }
+
+/// `rotorlab params MODEL` prints the model's parameter table, the ranges validation checks: a
+/// key at its table's upper end is accepted and just above it refused.
+#[test]
+fn params_prints_each_models_table_with_the_ranges_validation_checks() {
+    let o = rotorlab(&["params", "helicopter", "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let rows: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON rows");
+    let rows = rows.as_array().expect("an array");
+    let damper = rows
+        .iter()
+        .find(|r| r["key"] == "rotor.lag.damping")
+        .expect("the lag damper is in the table");
+    assert_eq!(damper["unit"], "N·m·s/rad");
+    let max = damper["max"].as_f64().unwrap();
+    let at = |v: f64| {
+        rotorlab(&[
+            "modes",
+            "seed-spinup",
+            "--set",
+            &format!("rotor.lag.damping={v}"),
+        ])
+    };
+    assert!(at(max).status.success());
+    let refused = at(max * 1.01);
+    assert!(!refused.status.success());
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("rotor.lag.damping"));
+
+    let o = rotorlab(&["params", "twin_rotor"]);
+    assert!(o.status.success());
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(text.contains("| `beam.main_arm` | m | (0, 2] |"), "{text}");
+
+    let o = rotorlab(&["params", "quadrotor"]);
+    assert!(!o.status.success());
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains("helicopter") && e.contains("twin_rotor"), "{e}");
+}

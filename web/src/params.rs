@@ -128,6 +128,23 @@ mod tests {
         assert!(parse_entry("NaN", "Ω", "rad/s", 0.0, 60.0).is_err());
     }
 
+    /// The panel repeats each key's label and unit from its model's table in the core (the one
+    /// place they are spelled): they must agree, and each slider lie inside the allowed range.
+    #[test]
+    fn every_slider_matches_its_core_table_entry() {
+        use rotorlab::scenario::ModelKind;
+        for spec in all_params() {
+            let core = ModelKind::ALL
+                .iter()
+                .flat_map(|k| k.param_tables().iter().flat_map(|(_, t)| t.iter()))
+                .find(|c| c.key == spec.key)
+                .unwrap_or_else(|| panic!("{} is in no core table", spec.key));
+            assert_eq!(spec.label, core.label, "{}", spec.key);
+            assert_eq!(spec.unit, core.unit, "{}", spec.key);
+            assert!(spec.min >= core.min && spec.max <= core.max, "{}", spec.key);
+        }
+    }
+
     #[test]
     fn every_key_exists_in_some_preset() {
         use rotorlab::scenario::{Scenario, preset_names};

@@ -6,6 +6,7 @@ pub mod floquet;
 pub mod linearize;
 pub mod locus;
 pub mod modes;
+pub mod params;
 pub mod presets;
 pub mod show;
 pub mod simulate;

@@ -25,6 +25,11 @@
 //! (flap0 / lag0 / pitch): "lag off" in the papers.
 //!
 //! # Parameters
+//! Each model's numeric keys, with unit, range and meaning, are in its parameter table, the one
+//! place they are spelled ([`crate::models::helicopter::param_table`],
+//! [`crate::models::twin_rotor::PARAMS`]; `rotorlab params helicopter` prints one), and
+//! validation checks them there. The envelope and the keys that are not numbers:
+//!
 //! | key | unit | range | meaning |
 //! |---|---|---|---|
 //! | `run.duration` | s | (0, 1e6] | simulated time |
@@ -33,48 +38,16 @@
 //! | `run.rtol`, `run.atol` | –, state units | [1e-14, 0.1], [1e-16, 1] | Dormand–Prince tolerances |
 //! | `run.gravity` | m/s² | [0, 100] | gravity along −z |
 //! | `fuselage.mount` | – | `free`, `fixed`, `gear`, `stand` | attachment to the inertial frame |
-//! | `fuselage.mass` | kg | (0, 1e6] | fuselage mass |
-//! | `fuselage.ixx/iyy/izz` | kg·m² | (0, 1e9], triangle inequality | principal inertia about the CG |
-//! | `fuselage.length/width/height` | m | (0, 100] | visual size |
-//! | `fuselage.sensor_x/y/z` | m | [−100, 100] | accelerometer point from the CG |
-//! | `fuselage.gear.{x,y,z}.stiffness` / `.damping` | N/m / N·s/m | [0, 1e10] / [0, 1e9] | gear springs (world axes) |
-//! | `fuselage.gear.{roll,pitch,yaw}.stiffness` / `.damping` | N·m/rad / N·m·s/rad | [0, 1e10] / [0, 1e9] | gear springs (Euler angles, small-angle) |
 //! | `fuselage.hold.AXIS.enabled` | – | bool | PID hold on that axis |
-//! | `fuselage.hold.AXIS.kp/ki/kd` | N/m, N/(m·s), N·s/m (or per rad) | [0, 1e10] | hold gains |
-//! | `fuselage.hold.AXIS.target` | m or rad | [−100, 100] m, [−π, π] rad | hold target |
-//! | `stand.mass_x`, `stand.mass_y` | kg | (0, 1e6], > `rotor.hub_mass` | effective stand masses (hub included, blades excluded) |
-//! | `stand.stiffness_x/y` | N/m | [0, 1e10] | stand springs |
-//! | `stand.damping_x/y` | N·s/m | [0, 1e9] | stand dampers |
-//! | `stand.x0/y0` | m | [−1, 1] | initial stand displacement |
-//! | `rotor.blade_count` | – | [1, 12] | number of blades |
-//! | `rotor.hub_height` | m | [−20, 20] | hub above the CG |
-//! | `rotor.hub_mass` / `rotor.hub_inertia` | kg / kg·m² | (0, 1e6] / (0, 1e9] | hub body |
-//! | `rotor.hub_radius` | m | (0, 10] | visual |
-//! | `rotor.hinge_offset` | m | [0, 10] | flap-hinge offset e from the shaft |
-//! | `rotor.lag_offset` | m | [0, 10] | lag (and feather) hinge outboard of the flap hinge |
 //! | `rotor.{flap,lag,feather}.mode` | – | `free`, `locked` | hinge DOF or fixed |
-//! | `rotor.{flap,lag,feather}.stiffness` | N·m/rad | [0, 1e10] | hinge spring (feather: pitch link, > 0 when free) |
-//! | `rotor.{flap,lag,feather}.damping` | N·m·s/rad | [0, 1e9] | hinge damper |
-//! | `rotor.{flap,lag,feather}.lower/upper` | rad | [−π, π], lower < upper | stops (optional) |
-//! | `rotor.{flap,lag,feather}.stop_stiffness` / `.stop_damping` | N·m/rad / N·m·s/rad | [0, 1e10] / [0, 1e9], > 0 with stops | penalty stop law |
-//! | `rotor.collective` | rad | [−0.8, 0.8] | pitch command θ0 |
-//! | `rotor.delta3` | rad | [−1.2, 1.2] | pitch-flap coupling θ = θ0 − tan δ3·β |
 //! | `rotor.speed.mode` | – | `ramp`, `constant` | Ω_ref = min(Ω0 + αt, Ωset) or Ωset |
-//! | `rotor.speed.omega0`, `.omega_set` | rad/s | [−500, 500] | ramp start and set speed |
-//! | `rotor.speed.alpha` | rad/s² | [−100, 100] | ramp rate |
-//! | `rotor.speed.kp` / `.ki` / `.kd` | N·m·s/rad / N·m/rad / N·m·s²/rad | [0, 1e10] | speed PID |
-//! | `rotor.speed.tau_d` | s | [1e-4, 10] | derivative filter |
-//! | `rotor.speed.torque_limit` | N·m | (0, inf] | drive torque limit |
-//! | `rotor.blade.mass` | kg | (0, 1e4] | blade mass |
-//! | `rotor.blade.length` / `.chord` | m | (0, 50] / (0, 5] | span from the feather hinge / chord |
-//! | `rotor.blade.cg_radius` | m | (0, 50], ≤ length | CG from the feather hinge |
-//! | `rotor.blade.i_feather/i_flap/i_lag` | kg·m² | (0, 1e6], triangle inequality | inertia about the CG |
-//! | `rotor.blade.flap0` / `.lag0` | rad | [−1.5, 1.5] | initial angles |
-//! | `rotor.blades.N.FIELD` | as above | as above | blade N's override of mass, cg_radius, i_*, flap0, lag0, pitch, flap_/lag_ stiffness, damping, lower, upper |
 //! | `tail_rotor.enabled` | – | bool | build the tail rotor |
-//! | `tail_rotor.gearing` | – | (0, 50] | Ω_tail,ref = gearing × Ω_main |
-//! | `tail_rotor.x/y/z` | m | [−100, 100] | hub position from the CG |
-//! | `tail_rotor.*` | | as the main rotor | blade_count, hub_*, hinge_offset, flap, feather, collective, delta3, speed gains, blade, blades |
+//! | `tail_rotor.{flap,feather}.mode`, `tail_rotor.speed.mode` | – | as the main rotor's | |
+//!
+//! The rules between keys are in the models' `validate`: principal inertias obey the triangle
+//! inequality, stops lie in order and act (a stop stiffness > 0), the stand's masses exceed the
+//! hub's, a free feather hinge has a pitch link, δ3 needs free flap and feather hinges, a blade's
+//! CG lies inside its length, a stand carries no tail rotor.
 
 mod error;
 mod keys;
@@ -86,7 +59,7 @@ mod validate;
 
 pub use error::{ScenarioError, readable};
 pub use param_table::ParamInfo;
-pub(crate) use param_table::check_table;
+pub(crate) use param_table::{check_given, check_table};
 pub use param_table::number_at;
 pub use presets::{preset_names, preset_source};
 // The helicopter's section lives with its model; its types are re-exported here, where they

@@ -61,3 +61,18 @@ pub(crate) fn check_table(tree: &Value, table: &[ParamInfo]) -> Result<(), Scena
     }
     Ok(())
 }
+
+/// As [`check_table`] for optional keys (hinge stops, per-blade overrides): a key absent from
+/// `tree` is skipped; errors name the key as `prefix` followed by the table's key.
+pub(crate) fn check_given(
+    tree: &Value,
+    prefix: &str,
+    table: &[ParamInfo],
+) -> Result<(), ScenarioError> {
+    for p in table {
+        if let Some(value) = number_at(tree, p.key) {
+            check(&format!("{prefix}{}", p.key), value, &p.range())?;
+        }
+    }
+    Ok(())
+}

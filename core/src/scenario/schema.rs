@@ -79,6 +79,21 @@ impl ModelKind {
         }
     }
 
+    /// The model's parameter tables, each with the condition it applies under ("always", "on a
+    /// stand", ...): every numeric key of its section, relative to it, with unit, range, group and
+    /// help. Per-blade overrides are relative to `rotor.blades.N.`.
+    pub fn param_tables(self) -> &'static [(&'static str, &'static [super::ParamInfo])] {
+        match self {
+            ModelKind::Helicopter => crate::models::helicopter::param_table::TABLES,
+            ModelKind::TwinRotor => &[("always", crate::models::twin_rotor::PARAMS)],
+        }
+    }
+
+    /// The model whose section is `name`, if any.
+    pub fn from_section(name: &str) -> Option<ModelKind> {
+        ModelKind::ALL.into_iter().find(|k| k.section() == name)
+    }
+
     /// The default parameters of this model.
     pub fn default_params(self) -> ModelParams {
         match self {

@@ -1,5 +1,7 @@
-//! The helicopter's parameters in the side panel (teaching slider ranges inside the ranges the
-//! scenario validation allows), and the per-blade table used to teach unbalance.
+//! The helicopter's parameters in the side panel: keys of the core's table
+//! (`rotorlab::models::helicopter::param_table`, where each key's label, unit and allowed range
+//! live) with teaching slider ranges inside those ranges (a test in `params.rs` checks both), and
+//! the per-blade table used to teach unbalance.
 
 use crate::params::{Group, ParamSpec, p};
 

@@ -1,6 +1,6 @@
 //! The twin-rotor parameters of the side panel: keys of the core's table
-//! (`rotorlab::models::twin_rotor::PARAMS`, where each key's unit and allowed range live) with
-//! teaching slider ranges inside those ranges.
+//! (`rotorlab::models::twin_rotor::PARAMS`, where each key's label, unit and allowed range live)
+//! with teaching slider ranges inside those ranges (a test in `params.rs` checks both).
 
 use crate::params::{Group, ParamSpec, p};
 
@@ -178,20 +178,3 @@ pub const PARAMS: &[ParamSpec] = &[
         Group::Motors,
     ),
 ];
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn every_slider_lies_inside_the_core_range_of_its_key() {
-        for spec in PARAMS {
-            let core = rotorlab::models::twin_rotor::PARAMS
-                .iter()
-                .find(|c| c.key == spec.key)
-                .unwrap_or_else(|| panic!("{} is not in the core table", spec.key));
-            assert!(spec.min >= core.min && spec.max <= core.max, "{}", spec.key);
-            assert_eq!(spec.unit, core.unit, "{}", spec.key);
-        }
-    }
-}

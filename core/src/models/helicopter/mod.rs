@@ -91,6 +91,7 @@ mod build;
 mod channels;
 mod labels;
 mod linear;
+pub mod param_table;
 pub mod params;
 mod system;
 mod validate;

@@ -505,3 +505,134 @@ fn dormand_prince_and_rk4_agree() {
         );
     }
 }
+
+/// The dotted keys of every number in `v` (arrays of per-blade overrides left out).
+fn numeric_leaves(v: &toml::Value, prefix: &str, out: &mut Vec<String>) {
+    match v {
+        toml::Value::Table(t) => {
+            for (k, v) in t {
+                let key = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
+                numeric_leaves(v, &key, out);
+            }
+        }
+        v if v.is_float() || v.is_integer() => out.push(prefix.to_string()),
+        _ => {}
+    }
+}
+
+/// A blade override with every field given.
+fn full_override() -> params::BladeOverride {
+    params::BladeOverride {
+        mass: Some(30.0),
+        cg_radius: Some(1.9),
+        i_feather: Some(0.6),
+        i_flap: Some(1.7),
+        i_lag: Some(2.3),
+        flap0: Some(0.01),
+        lag0: Some(0.0),
+        pitch: Some(0.0),
+        flap_stiffness: Some(1e4),
+        flap_damping: Some(0.0),
+        flap_lower: Some(-0.2),
+        flap_upper: Some(0.3),
+        lag_stiffness: Some(1e4),
+        lag_damping: Some(100.0),
+        lag_lower: Some(-0.2),
+        lag_upper: Some(0.2),
+    }
+}
+
+#[test]
+fn every_schema_number_has_a_parameter_table_entry_and_back() {
+    use param_table::*;
+    let mut h = params::HelicopterParams::default();
+    for hinge in [
+        &mut h.rotor.flap,
+        &mut h.rotor.lag,
+        &mut h.rotor.feather,
+        &mut h.tail_rotor.flap,
+        &mut h.tail_rotor.feather,
+    ] {
+        hinge.lower = Some(-0.1);
+        hinge.upper = Some(0.1);
+    }
+    let tree = toml::Value::try_from(&h).unwrap();
+    let mut leaves = Vec::new();
+    numeric_leaves(&tree, "", &mut leaves);
+    let tables = [
+        FUSELAGE,
+        STAND,
+        ROTOR,
+        ROTOR_STOPS,
+        TAIL_SPEED,
+        TAIL,
+        TAIL_STOPS,
+    ];
+    let keys: Vec<&str> = tables.iter().flat_map(|t| t.iter().map(|p| p.key)).collect();
+    for key in &leaves {
+        assert!(keys.contains(&key.as_str()), "{key} has no table entry");
+    }
+    for key in &keys {
+        assert!(leaves.iter().any(|l| l == key), "{key} is not in the schema");
+    }
+    assert_eq!(leaves.len(), keys.len(), "a key is in two tables");
+
+    let entry = toml::Value::try_from(full_override()).unwrap();
+    let mut fields = Vec::new();
+    numeric_leaves(&entry, "", &mut fields);
+    assert_eq!(fields.len(), BLADE_OVERRIDES.len());
+    for p in BLADE_OVERRIDES {
+        assert!(fields.iter().any(|f| f == p.key), "{} is no override field", p.key);
+    }
+}
+
+/// Every key of the table is refused outside its range, with its name, where its table applies:
+/// the stand's on the stand preset, the tail rotor's with the tail rotor on, a blade override's
+/// on blade 2.
+#[test]
+fn every_table_key_is_checked_against_its_range() {
+    use param_table::*;
+    // Counts are integers: one blade too many.
+    let bad = |p: &crate::scenario::ParamInfo| {
+        if p.unit == "blades" {
+            (params::MAX_BLADES + 1).to_string()
+        } else if p.max.is_finite() {
+            "1e300".to_string()
+        } else {
+            "-1e300".to_string()
+        }
+    };
+    let expect_refused = |s: &Scenario, key: &str| {
+        let e = s.validate().expect_err(key).to_string();
+        assert!(e.contains(&format!("`{key}`")), "{key}: {e}");
+    };
+    let seed = Scenario::preset("seed-spinup").unwrap();
+    let mut with_tail = seed.clone();
+    with_tail.set("tail_rotor.enabled", "true").unwrap();
+    with_tail.validate().unwrap();
+    let stand = Scenario::preset("hammond-gr").unwrap();
+    for (base, tables) in [
+        (&seed, &[FUSELAGE, ROTOR, ROTOR_STOPS, TAIL_SPEED][..]),
+        (&stand, &[STAND][..]),
+        (&with_tail, &[TAIL, TAIL_STOPS][..]),
+    ] {
+        for p in tables.iter().flat_map(|t| t.iter()) {
+            let mut s = base.clone();
+            match s.set(p.key, &bad(p)) {
+                // A count may be refused as it is set, before anything is allocated.
+                Err(e) => assert!(e.to_string().contains(p.key), "{}: {e}", p.key),
+                Ok(()) => expect_refused(&s, p.key),
+            }
+        }
+    }
+    for p in BLADE_OVERRIDES {
+        let key = format!("rotor.blades.2.{}", p.key);
+        let mut s = seed.clone();
+        s.set(&key, &bad(p)).unwrap();
+        expect_refused(&s, &key);
+    }
+}

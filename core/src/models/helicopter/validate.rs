@@ -1,23 +1,15 @@
-//! Validation of the `[helicopter]` section: every number against its range, and the rules
-//! between them (inertia triangles, stand masses above the hub's, a free feather hinge needs a
-//! pitch link, blade overrides). Each error names the key, the value and the range.
+//! Validation of the `[helicopter]` section: every number against its range in the parameter
+//! table ([`super::param_table`], where each table applies), then the rules between them (inertia
+//! triangles, stops in order and acting, stand masses above the hub's, a free feather hinge needs
+//! a pitch link, pitch-flap coupling needs free hinges, blade overrides). Each error names the
+//! key, the value and the range.
 
-use super::params::{
-    Blade, BladeOverride, Gear, GearAxis, HelicopterParams, Hinge, HingeMode, Hold, HoldAxis,
-    MAX_BLADES, Mount, ResolvedBlade, Speed,
+use super::param_table::{
+    BLADE_OVERRIDES, FUSELAGE, ROTOR, ROTOR_STOPS, STAND, TAIL, TAIL_SPEED, TAIL_STOPS,
 };
-use crate::scenario::{Range, ScenarioError, check, closed, inconsistent, positive};
-
-const MASS: Range = positive(1e6, "kg");
-const INERTIA: Range = positive(1e9, "kg·m²");
-const LENGTH: Range = positive(100.0, "m");
-const POSITION: Range = closed(-100.0, 100.0, "m");
-const STIFFNESS: Range = closed(0.0, 1e10, "N·m/rad");
-const DAMPING: Range = closed(0.0, 1e9, "N·m·s/rad");
-const ANGLE: Range = closed(-std::f64::consts::PI, std::f64::consts::PI, "rad");
-const INITIAL_ANGLE: Range = closed(-1.5, 1.5, "rad");
-const PITCH: Range = closed(-0.8, 0.8, "rad");
-const GAIN: Range = closed(0.0, 1e10, "(loop units)");
+use super::params::{BladeOverride, HelicopterParams, Hinge, HingeMode, Mount, ResolvedBlade};
+use crate::scenario::{ScenarioError, check_given, check_table, inconsistent};
+use toml::Value;
 
 /// Checks that a principal inertia triple can belong to a rigid body (each ≤ the sum of the others).
 fn check_triangle(prefix: &str, names: [&str; 3], i: [f64; 3]) -> Result<(), ScenarioError> {
@@ -36,16 +28,9 @@ fn check_triangle(prefix: &str, names: [&str; 3], i: [f64; 3]) -> Result<(), Sce
     Ok(())
 }
 
+/// A hinge's stops in order, and acting when given.
 fn check_hinge(key: &str, h: &Hinge) -> Result<(), ScenarioError> {
-    check(&format!("{key}.stiffness"), h.stiffness, &STIFFNESS)?;
-    check(&format!("{key}.damping"), h.damping, &DAMPING)?;
-    check(
-        &format!("{key}.stop_stiffness"),
-        h.stop_stiffness,
-        &STIFFNESS,
-    )?;
-    check(&format!("{key}.stop_damping"), h.stop_damping, &DAMPING)?;
-    check_stops(key, "lower", "upper", h.lower, h.upper)?;
+    check_stop_order(key, "lower", h.lower, h.upper)?;
     if (h.lower.is_some() || h.upper.is_some()) && h.stop_stiffness == 0.0 {
         return Err(inconsistent(
             &format!("{key}.stop_stiffness"),
@@ -56,19 +41,13 @@ fn check_hinge(key: &str, h: &Hinge) -> Result<(), ScenarioError> {
     Ok(())
 }
 
-fn check_stops(
+/// The lower stop `{key}.{lo_name}` below the upper one.
+fn check_stop_order(
     key: &str,
     lo_name: &str,
-    hi_name: &str,
     lower: Option<f64>,
     upper: Option<f64>,
 ) -> Result<(), ScenarioError> {
-    if let Some(lo) = lower {
-        check(&format!("{key}.{lo_name}"), lo, &ANGLE)?;
-    }
-    if let Some(hi) = upper {
-        check(&format!("{key}.{hi_name}"), hi, &ANGLE)?;
-    }
     if let (Some(lo), Some(hi)) = (lower, upper)
         && lo >= hi
     {
@@ -81,105 +60,31 @@ fn check_stops(
     Ok(())
 }
 
-/// Checks a rotor's speed law; `omega_max` (rad/s) bounds its speeds. The tail rotor follows the
-/// main rotor through its gearing, so its own ramp is unused, but its numbers are still checked:
-/// a NaN or 1e300 is never kept in a scenario (or its link).
-fn check_speed(key: &str, s: &Speed, omega_max: f64) -> Result<(), ScenarioError> {
-    check(
-        &format!("{key}.omega0"),
-        s.omega0,
-        &closed(-omega_max, omega_max, "rad/s"),
-    )?;
-    check(
-        &format!("{key}.alpha"),
-        s.alpha,
-        &closed(-100.0, 100.0, "rad/s²"),
-    )?;
-    check(
-        &format!("{key}.omega_set"),
-        s.omega_set,
-        &closed(-omega_max, omega_max, "rad/s"),
-    )?;
-    check(&format!("{key}.kp"), s.kp, &closed(0.0, 1e10, "N·m·s/rad"))?;
-    check(&format!("{key}.ki"), s.ki, &closed(0.0, 1e10, "N·m/rad"))?;
-    check(&format!("{key}.kd"), s.kd, &closed(0.0, 1e10, "N·m·s²/rad"))?;
-    check(&format!("{key}.tau_d"), s.tau_d, &closed(1e-4, 10.0, "s"))?;
-    check(
-        &format!("{key}.torque_limit"),
-        s.torque_limit,
-        &positive(f64::INFINITY, "N·m"),
-    )?;
-    Ok(())
-}
-
-fn check_blade(key: &str, b: &Blade) -> Result<(), ScenarioError> {
-    check(&format!("{key}.mass"), b.mass, &positive(1e4, "kg"))?;
-    check(&format!("{key}.length"), b.length, &positive(50.0, "m"))?;
-    check(&format!("{key}.chord"), b.chord, &positive(5.0, "m"))?;
-    check(
-        &format!("{key}.cg_radius"),
-        b.cg_radius,
-        &positive(50.0, "m"),
-    )?;
-    check(
-        &format!("{key}.i_feather"),
-        b.i_feather,
-        &positive(1e6, "kg·m²"),
-    )?;
-    check(&format!("{key}.i_flap"), b.i_flap, &positive(1e6, "kg·m²"))?;
-    check(&format!("{key}.i_lag"), b.i_lag, &positive(1e6, "kg·m²"))?;
-    check(&format!("{key}.flap0"), b.flap0, &INITIAL_ANGLE)?;
-    check(&format!("{key}.lag0"), b.lag0, &INITIAL_ANGLE)?;
-    Ok(())
-}
-
-fn check_override(key: &str, o: &BladeOverride) -> Result<(), ScenarioError> {
-    let opt = |name: &str, v: Option<f64>, r: &Range| match v {
-        Some(v) => check(&format!("{key}.{name}"), v, r),
-        None => Ok(()),
-    };
-    opt("mass", o.mass, &positive(1e4, "kg"))?;
-    opt("cg_radius", o.cg_radius, &positive(50.0, "m"))?;
-    opt("i_feather", o.i_feather, &positive(1e6, "kg·m²"))?;
-    opt("i_flap", o.i_flap, &positive(1e6, "kg·m²"))?;
-    opt("i_lag", o.i_lag, &positive(1e6, "kg·m²"))?;
-    opt("flap0", o.flap0, &INITIAL_ANGLE)?;
-    opt("lag0", o.lag0, &INITIAL_ANGLE)?;
-    opt("pitch", o.pitch, &PITCH)?;
-    opt("flap_stiffness", o.flap_stiffness, &STIFFNESS)?;
-    opt("flap_damping", o.flap_damping, &DAMPING)?;
-    opt("lag_stiffness", o.lag_stiffness, &STIFFNESS)?;
-    opt("lag_damping", o.lag_damping, &DAMPING)?;
-    check_stops(key, "flap_lower", "flap_upper", o.flap_lower, o.flap_upper)?;
-    check_stops(key, "lag_lower", "lag_upper", o.lag_lower, o.lag_upper)?;
+/// The ranges of the per-blade overrides given for the rotor at `key` (`rotor` or
+/// `tail_rotor`) in `tree`; their stops are checked in order on the resolved blades.
+fn check_overrides(tree: &Value, key: &str) -> Result<(), ScenarioError> {
+    let given = tree
+        .get(key)
+        .and_then(|r| r.get("blades"))
+        .and_then(Value::as_array);
+    for (i, entry) in given.into_iter().flatten().enumerate() {
+        check_given(entry, &format!("{key}.blades.{}.", i + 1), BLADE_OVERRIDES)?;
+    }
     Ok(())
 }
 
 fn check_blade_set(
     key: &str,
     count: usize,
-    blade: &Blade,
     blades: &[BladeOverride],
     resolved: impl Fn(usize) -> ResolvedBlade,
 ) -> Result<(), ScenarioError> {
-    if count == 0 || count > MAX_BLADES {
-        return Err(ScenarioError::OutOfRange {
-            key: format!("{key}.blade_count"),
-            value: count as f64,
-            range: format!("[1, {MAX_BLADES}]"),
-            unit: "blades",
-        });
-    }
     if blades.len() > count {
         return Err(inconsistent(
             &format!("{key}.blades"),
             format!("{} entries", blades.len()),
             format!("there are only {count} blades ({key}.blade_count)"),
         ));
-    }
-    check_blade(&format!("{key}.blade"), blade)?;
-    for (i, o) in blades.iter().enumerate() {
-        check_override(&format!("{key}.blades.{}", i + 1), o)?;
     }
     for i in 0..count {
         let b = resolved(i);
@@ -200,13 +105,7 @@ fn check_blade_set(
             ));
         }
         for (hkey, h) in [("flap", &b.flap), ("lag", &b.lag)] {
-            check_stops(
-                &bkey,
-                &format!("{hkey}_lower"),
-                &format!("{hkey}_upper"),
-                h.lower,
-                h.upper,
-            )?;
+            check_stop_order(&bkey, &format!("{hkey}_lower"), h.lower, h.upper)?;
             if (h.lower.is_some() || h.upper.is_some())
                 && h.stop_stiffness == 0.0
                 && h.mode == HingeMode::Free
@@ -221,51 +120,6 @@ fn check_blade_set(
                 ));
             }
         }
-    }
-    Ok(())
-}
-
-fn check_gear_axis(
-    key: &str,
-    a: &GearAxis,
-    unit_k: &'static str,
-    unit_c: &'static str,
-) -> Result<(), ScenarioError> {
-    check(
-        &format!("{key}.stiffness"),
-        a.stiffness,
-        &closed(0.0, 1e10, unit_k),
-    )?;
-    check(
-        &format!("{key}.damping"),
-        a.damping,
-        &closed(0.0, 1e9, unit_c),
-    )
-}
-
-fn check_hold_axis(key: &str, a: &HoldAxis, target: &Range) -> Result<(), ScenarioError> {
-    check(&format!("{key}.kp"), a.kp, &GAIN)?;
-    check(&format!("{key}.ki"), a.ki, &GAIN)?;
-    check(&format!("{key}.kd"), a.kd, &GAIN)?;
-    check(&format!("{key}.target"), a.target, target)
-}
-
-fn check_gear(g: &Gear) -> Result<(), ScenarioError> {
-    for (n, a) in [("x", &g.x), ("y", &g.y), ("z", &g.z)] {
-        check_gear_axis(&format!("fuselage.gear.{n}"), a, "N/m", "N·s/m")?;
-    }
-    for (n, a) in [("roll", &g.roll), ("pitch", &g.pitch), ("yaw", &g.yaw)] {
-        check_gear_axis(&format!("fuselage.gear.{n}"), a, "N·m/rad", "N·m·s/rad")?;
-    }
-    Ok(())
-}
-
-fn check_hold(h: &Hold) -> Result<(), ScenarioError> {
-    for (n, a) in [("x", &h.x), ("y", &h.y), ("z", &h.z)] {
-        check_hold_axis(&format!("fuselage.hold.{n}"), a, &POSITION)?;
-    }
-    for (n, a) in [("roll", &h.roll), ("pitch", &h.pitch), ("yaw", &h.yaw)] {
-        check_hold_axis(&format!("fuselage.hold.{n}"), a, &ANGLE)?;
     }
     Ok(())
 }
@@ -288,42 +142,32 @@ fn check_delta3(
     Ok(())
 }
 
+/// A free feather hinge needs its pitch link.
+fn check_pitch_link(key: &str, feather: &Hinge) -> Result<(), ScenarioError> {
+    if feather.mode == HingeMode::Free && feather.stiffness == 0.0 {
+        return Err(inconsistent(
+            &format!("{key}.feather.stiffness"),
+            0,
+            format!(
+                "a free feather hinge needs a pitch-link stiffness in (0, 1e10] N·m/rad, or set {key}.feather.mode = \"locked\""
+            ),
+        ));
+    }
+    Ok(())
+}
+
 impl HelicopterParams {
-    /// Checks every helicopter parameter against its range and the cross-parameter rules.
+    /// Checks every helicopter parameter against its range in the parameter table, then the
+    /// rules between parameters.
     pub fn validate(&self) -> Result<(), ScenarioError> {
+        let tree = Value::try_from(self).expect("plain tables of numbers, strings and booleans");
         let f = &self.fuselage;
-        check("fuselage.mass", f.mass, &MASS)?;
-        check("fuselage.ixx", f.ixx, &INERTIA)?;
-        check("fuselage.iyy", f.iyy, &INERTIA)?;
-        check("fuselage.izz", f.izz, &INERTIA)?;
+        check_table(&tree, FUSELAGE)?;
         check_triangle("fuselage", ["ixx", "iyy", "izz"], [f.ixx, f.iyy, f.izz])?;
-        check("fuselage.length", f.length, &LENGTH)?;
-        check("fuselage.width", f.width, &LENGTH)?;
-        check("fuselage.height", f.height, &LENGTH)?;
-        check("fuselage.sensor_x", f.sensor_x, &POSITION)?;
-        check("fuselage.sensor_y", f.sensor_y, &POSITION)?;
-        check("fuselage.sensor_z", f.sensor_z, &POSITION)?;
-        check_gear(&f.gear)?;
-        check_hold(&f.hold)?;
 
         if f.mount == Mount::Stand {
             let s = &self.stand;
-            check("stand.mass_x", s.mass_x, &MASS)?;
-            check("stand.mass_y", s.mass_y, &MASS)?;
-            check(
-                "stand.stiffness_x",
-                s.stiffness_x,
-                &closed(0.0, 1e10, "N/m"),
-            )?;
-            check(
-                "stand.stiffness_y",
-                s.stiffness_y,
-                &closed(0.0, 1e10, "N/m"),
-            )?;
-            check("stand.damping_x", s.damping_x, &closed(0.0, 1e9, "N·s/m"))?;
-            check("stand.damping_y", s.damping_y, &closed(0.0, 1e9, "N·s/m"))?;
-            check("stand.x0", s.x0, &closed(-1.0, 1.0, "m"))?;
-            check("stand.y0", s.y0, &closed(-1.0, 1.0, "m"))?;
+            check_table(&tree, STAND)?;
             let smaller = s.mass_x.min(s.mass_y);
             if smaller <= self.rotor.hub_mass {
                 let key = if s.mass_x <= s.mass_y {
@@ -351,63 +195,27 @@ impl HelicopterParams {
         }
 
         let m = &self.rotor;
-        check("rotor.hub_height", m.hub_height, &closed(-20.0, 20.0, "m"))?;
-        check("rotor.hub_mass", m.hub_mass, &MASS)?;
-        check("rotor.hub_inertia", m.hub_inertia, &INERTIA)?;
-        check("rotor.hub_radius", m.hub_radius, &positive(10.0, "m"))?;
-        check(
-            "rotor.hinge_offset",
-            m.hinge_offset,
-            &closed(0.0, 10.0, "m"),
-        )?;
-        check("rotor.lag_offset", m.lag_offset, &closed(0.0, 10.0, "m"))?;
+        check_table(&tree, ROTOR)?;
+        check_given(&tree, "", ROTOR_STOPS)?;
+        check_overrides(&tree, "rotor")?;
         check_hinge("rotor.flap", &m.flap)?;
         check_hinge("rotor.lag", &m.lag)?;
         check_hinge("rotor.feather", &m.feather)?;
-        check("rotor.collective", m.collective, &PITCH)?;
-        check("rotor.delta3", m.delta3, &closed(-1.2, 1.2, "rad"))?;
-        check_speed("rotor.speed", &m.speed, 500.0)?;
-        if m.feather.mode == HingeMode::Free && m.feather.stiffness == 0.0 {
-            return Err(inconsistent(
-                "rotor.feather.stiffness",
-                0,
-                "a free feather hinge needs a pitch-link stiffness in (0, 1e10] N·m/rad, or set rotor.feather.mode = \"locked\"".into(),
-            ));
-        }
+        check_pitch_link("rotor", &m.feather)?;
         check_delta3("rotor", m.delta3, &m.flap, &m.feather)?;
-        check_blade_set("rotor", m.blade_count, &m.blade, &m.blades, |i| {
-            m.resolved_blade(i)
-        })?;
+        check_blade_set("rotor", m.blade_count, &m.blades, |i| m.resolved_blade(i))?;
 
         let t = &self.tail_rotor;
-        // Checked with the tail rotor off too, so that no NaN or 1e300 stays in a link.
-        check_speed("tail_rotor.speed", &t.speed, 2000.0)?;
+        check_table(&tree, TAIL_SPEED)?;
         if t.enabled {
-            check("tail_rotor.gearing", t.gearing, &positive(50.0, "–"))?;
-            check("tail_rotor.x", t.x, &POSITION)?;
-            check("tail_rotor.y", t.y, &POSITION)?;
-            check("tail_rotor.z", t.z, &POSITION)?;
-            check("tail_rotor.hub_mass", t.hub_mass, &MASS)?;
-            check("tail_rotor.hub_inertia", t.hub_inertia, &INERTIA)?;
-            check("tail_rotor.hub_radius", t.hub_radius, &positive(10.0, "m"))?;
-            check(
-                "tail_rotor.hinge_offset",
-                t.hinge_offset,
-                &closed(0.0, 10.0, "m"),
-            )?;
+            check_table(&tree, TAIL)?;
+            check_given(&tree, "", TAIL_STOPS)?;
+            check_overrides(&tree, "tail_rotor")?;
             check_hinge("tail_rotor.flap", &t.flap)?;
             check_hinge("tail_rotor.feather", &t.feather)?;
-            check("tail_rotor.collective", t.collective, &PITCH)?;
-            check("tail_rotor.delta3", t.delta3, &closed(-1.2, 1.2, "rad"))?;
-            if t.feather.mode == HingeMode::Free && t.feather.stiffness == 0.0 {
-                return Err(inconsistent(
-                    "tail_rotor.feather.stiffness",
-                    0,
-                    "a free feather hinge needs a pitch-link stiffness in (0, 1e10] N·m/rad, or set tail_rotor.feather.mode = \"locked\"".into(),
-                ));
-            }
+            check_pitch_link("tail_rotor", &t.feather)?;
             check_delta3("tail_rotor", t.delta3, &t.flap, &t.feather)?;
-            check_blade_set("tail_rotor", t.blade_count, &t.blade, &t.blades, |i| {
+            check_blade_set("tail_rotor", t.blade_count, &t.blades, |i| {
                 t.resolved_blade(i)
             })?;
         }

@@ -1,0 +1,90 @@
+//! `rotorlab params`: prints a model's parameter table, the one place its keys, units and ranges
+//! are spelled.
+
+use rotorlab::scenario::{ModelKind, ParamInfo};
+use serde::Serialize;
+
+/// One row of the JSON output.
+#[derive(Serialize)]
+struct Row<'a> {
+    key: &'a str,
+    label: &'a str,
+    unit: &'a str,
+    min: f64,
+    max: f64,
+    min_open: bool,
+    group: &'a str,
+    applies: &'a str,
+    help: &'a str,
+}
+
+/// The range as validation states it: "(0, 1e+06]" or "[-3.14159, 3.14159]".
+fn range(p: &ParamInfo) -> String {
+    let f = |x: f64| {
+        if x.is_infinite() {
+            if x > 0.0 { "inf".into() } else { "-inf".into() }
+        } else if x != 0.0 && (x.abs() >= 1e5 || x.abs() < 1e-3) {
+            format!("{x:e}")
+        } else {
+            format!("{}", (x * 1e6).round() / 1e6)
+        }
+    };
+    format!(
+        "{}{}, {}]",
+        if p.min_open { "(" } else { "[" },
+        f(p.min),
+        f(p.max)
+    )
+}
+
+/// Prints the table of the model whose section is `model` (`helicopter`, `twin_rotor`), as
+/// Markdown or, with `json`, as an array of rows.
+pub fn run(model: &str, json: bool) -> Result<(), String> {
+    let kind = ModelKind::from_section(model).ok_or_else(|| {
+        let names: Vec<&str> = ModelKind::ALL.iter().map(|k| k.section()).collect();
+        format!(
+            "unknown model `{model}`: give one of {} (the scenario's section name)",
+            names.join(", ")
+        )
+    })?;
+    let tables = kind.param_tables();
+    if json {
+        let rows: Vec<Row> = tables
+            .iter()
+            .flat_map(|(applies, table)| {
+                table.iter().map(move |p| Row {
+                    key: p.key,
+                    label: p.label,
+                    unit: p.unit,
+                    min: p.min,
+                    max: p.max,
+                    min_open: p.min_open,
+                    group: p.group,
+                    applies,
+                    help: p.help,
+                })
+            })
+            .collect();
+        out!(
+            "{}",
+            serde_json::to_string_pretty(&rows).map_err(|e| e.to_string())?
+        );
+        return Ok(());
+    }
+    out!(
+        "# Parameters of [{}] ({}): keys relative to the section",
+        kind.section(),
+        kind.title()
+    );
+    for (applies, table) in tables {
+        out!("");
+        out!("## {} — checked {applies}", table.first().map_or("", |p| p.group));
+        out!("");
+        out!("| key | unit | range | what |");
+        out!("|---|---|---|---|");
+        for p in table.iter() {
+            out!("| `{}` | {} | {} | {} |", p.key, p.unit, range(p), p.help);
+        }
+    }
+    Ok(())
+}
