@@ -78,7 +78,13 @@ pub fn run(model: &str, json: bool) -> Result<(), String> {
     );
     for (applies, table) in tables {
         out!("");
-        out!("## {} — checked {applies}", table.first().map_or("", |p| p.group));
+        let mut groups: Vec<&str> = Vec::new();
+        for p in table.iter() {
+            if !groups.contains(&p.group) {
+                groups.push(p.group);
+            }
+        }
+        out!("## {} — checked {applies}", groups.join(", "));
         out!("");
         out!("| key | unit | range | what |");
         out!("|---|---|---|---|");

@@ -59,8 +59,8 @@ mod validate;
 
 pub use error::{ScenarioError, readable};
 pub use param_table::ParamInfo;
-pub(crate) use param_table::{check_given, check_table};
 pub use param_table::number_at;
+pub(crate) use param_table::{check_given, check_table};
 pub use presets::{preset_names, preset_source};
 // The helicopter's section lives with its model; its types are re-exported here, where they
 // have always been found.
@@ -70,7 +70,7 @@ pub use crate::models::helicopter::params::{
 };
 pub use schema::{IntegratorKind, ModelKind, ModelParams, Run, Scenario, ScenarioFile};
 pub use validate::MAX_RUN_STEPS;
-pub(crate) use validate::{Range, check, closed, inconsistent, positive};
+pub(crate) use validate::inconsistent;
 
 #[cfg(test)]
 mod tests;

@@ -572,12 +572,18 @@ fn every_schema_number_has_a_parameter_table_entry_and_back() {
         TAIL,
         TAIL_STOPS,
     ];
-    let keys: Vec<&str> = tables.iter().flat_map(|t| t.iter().map(|p| p.key)).collect();
+    let keys: Vec<&str> = tables
+        .iter()
+        .flat_map(|t| t.iter().map(|p| p.key))
+        .collect();
     for key in &leaves {
         assert!(keys.contains(&key.as_str()), "{key} has no table entry");
     }
     for key in &keys {
-        assert!(leaves.iter().any(|l| l == key), "{key} is not in the schema");
+        assert!(
+            leaves.iter().any(|l| l == key),
+            "{key} is not in the schema"
+        );
     }
     assert_eq!(leaves.len(), keys.len(), "a key is in two tables");
 
@@ -586,7 +592,11 @@ fn every_schema_number_has_a_parameter_table_entry_and_back() {
     numeric_leaves(&entry, "", &mut fields);
     assert_eq!(fields.len(), BLADE_OVERRIDES.len());
     for p in BLADE_OVERRIDES {
-        assert!(fields.iter().any(|f| f == p.key), "{} is no override field", p.key);
+        assert!(
+            fields.iter().any(|f| f == p.key),
+            "{} is no override field",
+            p.key
+        );
     }
 }
 
