@@ -273,7 +273,7 @@ impl RotorLabApp {
         let Ok(value) = self.session.scenario().get(spec.key) else {
             return;
         };
-        let label = ui.label(format!("{} ({})", spec.label, spec.unit));
+        let label = ui.label(format!("{} ({})", spec.label(), spec.unit()));
         ui.horizontal(|ui| {
             let mut v = value;
             let slider = egui::Slider::new(&mut v, spec.min..=spec.max)
@@ -300,7 +300,7 @@ impl RotorLabApp {
             }
             if te.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
                 ui.data_mut(|d| d.remove::<String>(id));
-                match params::parse_entry(&text, spec.label, spec.unit, spec.min, spec.max) {
+                match params::parse_entry(&text, spec.label(), spec.unit(), spec.min, spec.max) {
                     Ok(v) => self.set_param(spec.key, &format!("{v}")),
                     Err(e) => {
                         self.last_error = Some(e.clone());
@@ -308,7 +308,7 @@ impl RotorLabApp {
                     }
                 }
             }
-            ui.label(spec.unit);
+            ui.label(spec.unit());
         });
         if let Some((key, reason)) = &self.entry
             && key == spec.key

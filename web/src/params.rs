@@ -1,6 +1,9 @@
 //! The parameters a student can change in the side panel: each is a dotted scenario key with a
-//! label, a unit and a slider range (a teaching range inside the range the scenario validation
-//! allows). Each model pack lists its own (`helicopter::panel`, `twin_rotor::panel`).
+//! slider range (a teaching range inside the range the scenario validation allows); its label and
+//! unit come from the model's parameter table in the core. Each model pack lists its own
+//! (`helicopter::panel`, `twin_rotor::panel`).
+
+use rotorlab::scenario::{ModelKind, ParamInfo};
 
 /// Which group of the side panel a parameter sits in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -47,18 +50,15 @@ impl Group {
     }
 }
 
-/// One scalar parameter.
+/// One scalar parameter of the panel: a key of its model's parameter table in the core (where
+/// its label, unit and allowed range are spelled) with a teaching slider range inside that range.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ParamSpec {
-    /// Dotted scenario key.
+    /// Dotted scenario key, relative to the model section.
     pub key: &'static str,
-    /// Label in the panel.
-    pub label: &'static str,
-    /// SI unit shown after the value.
-    pub unit: &'static str,
-    /// Slider minimum, in `unit`.
+    /// Slider minimum, in the key's unit.
     pub min: f64,
-    /// Slider maximum, in `unit`.
+    /// Slider maximum, in the key's unit.
     pub max: f64,
     /// Logarithmic slider (for stiffnesses and dampings spanning decades).
     pub log: bool,
@@ -66,20 +66,30 @@ pub struct ParamSpec {
     pub group: Group,
 }
 
+impl ParamSpec {
+    /// The key's entry in its model's parameter table.
+    pub fn info(&self) -> Option<&'static ParamInfo> {
+        ModelKind::ALL
+            .iter()
+            .flat_map(|k| k.param_tables().iter().flat_map(|(_, t)| t.iter()))
+            .find(|c| c.key == self.key)
+    }
+
+    /// Label in the panel (the core table's; the key itself if the table lacks it).
+    pub fn label(&self) -> &'static str {
+        self.info().map_or(self.key, |i| i.label)
+    }
+
+    /// SI unit shown after the value.
+    pub fn unit(&self) -> &'static str {
+        self.info().map_or("", |i| i.unit)
+    }
+}
+
 /// A [`ParamSpec`] (a `const` constructor for the tables).
-pub(crate) const fn p(
-    key: &'static str,
-    label: &'static str,
-    unit: &'static str,
-    min: f64,
-    max: f64,
-    log: bool,
-    group: Group,
-) -> ParamSpec {
+pub(crate) const fn p(key: &'static str, min: f64, max: f64, log: bool, group: Group) -> ParamSpec {
     ParamSpec {
         key,
-        label,
-        unit,
         min,
         max,
         log,
@@ -128,20 +138,16 @@ mod tests {
         assert!(parse_entry("NaN", "Ω", "rad/s", 0.0, 60.0).is_err());
     }
 
-    /// The panel repeats each key's label and unit from its model's table in the core (the one
-    /// place they are spelled): they must agree, and each slider lie inside the allowed range.
+    /// Every panel key is in its model's core table (which gives its label and unit), and each
+    /// slider lies inside the allowed range.
     #[test]
-    fn every_slider_matches_its_core_table_entry() {
-        use rotorlab::scenario::ModelKind;
+    fn every_slider_lies_inside_its_core_table_range() {
         for spec in all_params() {
-            let core = ModelKind::ALL
-                .iter()
-                .flat_map(|k| k.param_tables().iter().flat_map(|(_, t)| t.iter()))
-                .find(|c| c.key == spec.key)
+            let core = spec
+                .info()
                 .unwrap_or_else(|| panic!("{} is in no core table", spec.key));
-            assert_eq!(spec.label, core.label, "{}", spec.key);
-            assert_eq!(spec.unit, core.unit, "{}", spec.key);
             assert!(spec.min >= core.min && spec.max <= core.max, "{}", spec.key);
+            assert_eq!(spec.label(), core.label);
         }
     }
 
