@@ -20,7 +20,7 @@ use super::{
     AnalysisError, C64, DofInfo, Linearizable, MbcTransform, Mode, eigen_decomposition,
     linear_model::rows,
 };
-use super::{linearize::check_state, modes::mode_label, state_jacobian};
+use super::{linearize::check_state, modes::mode_names, state_jacobian};
 use crate::integrate::Rk4;
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
@@ -321,14 +321,18 @@ fn analyze<S: Linearizable + ?Sized>(
         let (harmonic, share, vec_h) = dominant_harmonic(&p_s, big_omega, &fixed_dofs);
         let im = principal + harmonic as f64 * big_omega;
         let lambda = C64::new(eta0.re, im);
-        let (label, part) = if fixed_dofs.is_empty() {
-            ("state".to_string(), Vec::new())
-        } else {
-            mode_label(&vec_h, lambda, &fixed_dofs, rotor_omega)
-        };
-        let mut mode = Mode::from_eigenvalue(C64::new(re.max(-1e300), im), big_omega, label, part);
+        let mut mode = Mode::from_eigenvalue(
+            C64::new(re.max(-1e300), im),
+            big_omega,
+            "state".to_string(),
+            Vec::new(),
+        );
         mode.re = re;
         if !fixed_dofs.is_empty() {
+            let names = mode_names(&vec_h, lambda, &fixed_dofs, rotor_omega);
+            mode.label = names.label;
+            mode.family = names.family;
+            mode.participation = names.participation;
             mode.role = super::modes::lead_role(&vec_h, lambda, &fixed_dofs);
             mode.blade_share = super::modes::blade_share(
                 &super::modes::participation(&vec_h, lambda, &fixed_dofs),

@@ -278,6 +278,7 @@ fn modes_lesson_labels_name_the_coupled_partners() {
     let modes = blade_view(&s);
     let pro = find(&modes, "progressive lag");
     assert_eq!(pro.label, "progressive lag + airframe");
+    assert_eq!(pro.family, "progressive lag", "plots group it with the plain root");
     assert!(
         1.0 - pro.blade_share >= crate::analysis::modes::PARTNER_SHARE,
         "{}",
@@ -286,6 +287,7 @@ fn modes_lesson_labels_name_the_coupled_partners() {
     assert!(pro.is_rotor_mode());
     let col = find(&modes, "collective lag");
     assert_eq!(col.label, "collective lag + shaft");
+    assert_eq!(col.family, "collective lag");
     assert_eq!(col.role, DofRole::Drive, "the shaft leads it");
     assert!(col.is_rotor_mode(), "shown with the flap and lag roots");
 

@@ -39,7 +39,7 @@ pub use linearize::{
 pub use locus::{LocusModel, LocusPoint, LocusSweep, MAX_SWEEP_POINTS, Spacing, SweepSpec};
 pub use mbc::{MbcTransform, mbc_label};
 pub use modes::{
-    Mode, lead_role, least_stable, mode_label, modes_from_eigen, modes_from_eigen_in, modes_of,
+    Mode, ModeNames, lead_role, least_stable, mode_names, modes_from_eigen, modes_from_eigen_in, modes_of,
     participation, pattern_name,
 };
 pub use step_limit::{

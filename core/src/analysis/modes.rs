@@ -41,8 +41,13 @@ pub struct Mode {
     pub per_rev: Option<f64>,
     /// Damping ratio ζ = −σ/\|λ\| (0 for λ = 0).
     pub damping_ratio: f64,
-    /// Label from the largest energy participation, e.g. "blade 1 lag", "regressive lag".
+    /// Label from the largest energy participation, e.g. "blade 1 lag", "regressive lag",
+    /// "progressive lag + airframe".
     pub label: String,
+    /// The label without the partner a rotor mode moves ("progressive lag"): plots group a
+    /// sweep's roots by it (see [`ModeNames::family`]).
+    #[serde(default)]
+    pub family: String,
     /// The largest energy shares (DOF label, fraction 0..1), largest first, at most 4.
     pub participation: Vec<(String, f64)>,
     /// The role of the DOF with the largest energy share (airframe, blade, drive, controller).
@@ -66,6 +71,7 @@ impl Mode {
         let wn = lambda.norm();
         let w = lambda.im.abs();
         Mode {
+            family: label.clone(),
             re: lambda.re,
             im: lambda.im,
             freq_rad_s: w,
@@ -198,12 +204,7 @@ fn partner(share: &[f64], dofs: &[DofInfo]) -> Option<(DofRole, f64)> {
 /// multi-blade coordinates, else the dominant DOF (or the two leading ones). A rotor mode (see
 /// [`reading_dof`]) whose fuselage, stand, shaft or controller share reaches [`PARTNER_SHARE`]
 /// names it: "progressive lag + airframe". `omega` is the rotor speed, rad/s.
-pub fn mode_label(
-    v: &[C64],
-    lambda: C64,
-    dofs: &[DofInfo],
-    omega: f64,
-) -> (String, Vec<(String, f64)>) {
+pub fn mode_names(v: &[C64], lambda: C64, dofs: &[DofInfo], omega: f64) -> ModeNames {
     let share = participation(v, lambda, dofs);
     let mut order: Vec<usize> = (0..dofs.len()).collect();
     order.sort_by(|&a, &b| share[b].total_cmp(&share[a]));
@@ -213,21 +214,48 @@ pub fn mode_label(
         .map(|&j| (dofs[j].label.clone(), share[j]))
         .collect();
     let Some(read) = reading_dof(&order, &share, dofs) else {
-        return (String::from("state"), top);
+        return ModeNames::plain("state".into(), top);
     };
     if let Some(pattern) = blade_pattern(v, lambda, dofs, omega, read, &share) {
         let label = match partner(&share, dofs) {
             Some((role, _)) => format!("{pattern} + {}", partner_name(role)),
-            None => pattern,
+            None => pattern.clone(),
         };
-        return (label, top);
+        return ModeNames {
+            label,
+            family: pattern,
+            participation: top,
+        };
     }
     let lead = &dofs[order[0]];
     let mut label = lead.label.clone();
     if order.len() > 1 && share[order[0]] < 0.5 && share[order[1]] > 0.25 {
         label = format!("{} + {}", lead.label, dofs[order[1]].label);
     }
-    (label, top)
+    ModeNames::plain(label, top)
+}
+
+/// What [`mode_names`] finds for a mode.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModeNames {
+    /// Its label, e.g. "progressive lag + airframe", "fuselage roll".
+    pub label: String,
+    /// Its label without the partner ("progressive lag"): the name plots group a sweep's roots
+    /// under, so that a root keeps one series when its partner's share crosses [`PARTNER_SHARE`].
+    pub family: String,
+    /// The largest energy shares (DOF label, fraction 0..1), largest first, at most 4.
+    pub participation: Vec<(String, f64)>,
+}
+
+impl ModeNames {
+    /// Names whose family is the label itself.
+    fn plain(label: String, participation: Vec<(String, f64)>) -> Self {
+        ModeNames {
+            family: label.clone(),
+            label,
+            participation,
+        }
+    }
 }
 
 /// The blade pattern a mode read from DOF `read` shows: its multi-blade name, or the
@@ -376,13 +404,14 @@ pub fn mode_from_eigenvector(
     if dofs.is_empty() {
         return Mode::from_eigenvalue(lambda, omega, "state".to_owned(), Vec::new());
     }
-    let (label, part) = mode_label(v, lambda, dofs, omega);
+    let names = mode_names(v, lambda, dofs, omega);
     let shown = if rotating_view {
         super::mbc::rotating_frame_eigenvalue(v, lambda, dofs, omega)
     } else {
         lambda
     };
-    let mut mode = Mode::from_eigenvalue(shown, omega, label, part);
+    let mut mode = Mode::from_eigenvalue(shown, omega, names.label, names.participation);
+    mode.family = names.family;
     mode.role = lead_role(v, lambda, dofs);
     mode.blade_share = blade_share(&participation(v, lambda, dofs), dofs);
     mode

@@ -76,7 +76,8 @@ impl CampbellView {
             };
             for m in p.modes.iter().filter(shown) {
                 series
-                    .entry(m.label.clone())
+                    // By family: a root keeps one series when its partner's share crosses 5 %.
+                    .entry(m.family.clone())
                     .or_default()
                     .push([p.omega, m.im]);
             }

@@ -264,7 +264,8 @@ impl ModesView {
                             continue;
                         }
                         let e = series
-                            .entry(m.label.clone())
+                            // By family: a root keeps one series when its partner's share crosses 5 %.
+                            .entry(m.family.clone())
                             .or_insert((mode_color(m), Vec::new()));
                         e.1.push(self.coords(p, m));
                     }
