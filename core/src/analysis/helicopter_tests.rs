@@ -278,7 +278,10 @@ fn modes_lesson_labels_name_the_coupled_partners() {
     let modes = blade_view(&s);
     let pro = find(&modes, "progressive lag");
     assert_eq!(pro.label, "progressive lag + airframe");
-    assert_eq!(pro.family, "progressive lag", "plots group it with the plain root");
+    assert_eq!(
+        pro.family, "progressive lag",
+        "plots group it with the plain root"
+    );
     assert!(
         1.0 - pro.blade_share >= crate::analysis::modes::PARTNER_SHARE,
         "{}",
