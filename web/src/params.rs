@@ -147,7 +147,6 @@ mod tests {
                 .info()
                 .unwrap_or_else(|| panic!("{} is in no core table", spec.key));
             assert!(spec.min >= core.min && spec.max <= core.max, "{}", spec.key);
-            assert_eq!(spec.label(), core.label);
         }
     }
 

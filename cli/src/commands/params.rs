@@ -1,7 +1,7 @@
 //! `rotorlab params`: prints a model's parameter table, the one place its keys, units and ranges
 //! are spelled.
 
-use rotorlab::scenario::{ModelKind, ParamInfo};
+use rotorlab::scenario::ModelKind;
 use serde::Serialize;
 
 /// One row of the JSON output.
@@ -16,25 +16,6 @@ struct Row<'a> {
     group: &'a str,
     applies: &'a str,
     help: &'a str,
-}
-
-/// The range as validation states it: "(0, 1e+06]" or "[-3.14159, 3.14159]".
-fn range(p: &ParamInfo) -> String {
-    let f = |x: f64| {
-        if x.is_infinite() {
-            if x > 0.0 { "inf".into() } else { "-inf".into() }
-        } else if x != 0.0 && (x.abs() >= 1e5 || x.abs() < 1e-3) {
-            format!("{x:e}")
-        } else {
-            format!("{}", (x * 1e6).round() / 1e6)
-        }
-    };
-    format!(
-        "{}{}, {}]",
-        if p.min_open { "(" } else { "[" },
-        f(p.min),
-        f(p.max)
-    )
 }
 
 /// Prints the table of the model whose section is `model` (`helicopter`, `twin_rotor`), as
@@ -89,7 +70,13 @@ pub fn run(model: &str, json: bool) -> Result<(), String> {
         out!("| key | unit | range | what |");
         out!("|---|---|---|---|");
         for p in table.iter() {
-            out!("| `{}` | {} | {} | {} |", p.key, p.unit, range(p), p.help);
+            out!(
+                "| `{}` | {} | {} | {} |",
+                p.key,
+                p.unit,
+                p.range_text(),
+                p.help
+            );
         }
     }
     Ok(())

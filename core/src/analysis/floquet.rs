@@ -333,11 +333,8 @@ fn analyze<S: Linearizable + ?Sized>(
             mode.label = names.label;
             mode.family = names.family;
             mode.participation = names.participation;
-            mode.role = super::modes::lead_role(&vec_h, lambda, &fixed_dofs);
-            mode.blade_share = super::modes::blade_share(
-                &super::modes::participation(&vec_h, lambda, &fixed_dofs),
-                &fixed_dofs,
-            );
+            mode.role = names.role;
+            mode.blade_share = names.blade_share;
         }
         modes.push(FloquetMode {
             mode,

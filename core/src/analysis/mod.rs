@@ -39,8 +39,8 @@ pub use linearize::{
 pub use locus::{LocusModel, LocusPoint, LocusSweep, MAX_SWEEP_POINTS, Spacing, SweepSpec};
 pub use mbc::{MbcTransform, mbc_label};
 pub use modes::{
-    Mode, ModeNames, lead_role, least_stable, mode_names, modes_from_eigen, modes_from_eigen_in,
-    modes_of, participation, pattern_name,
+    Mode, ModeNames, least_stable, mode_names, modes_from_eigen, modes_from_eigen_in, modes_of,
+    participation, pattern_name,
 };
 pub use step_limit::{
     RK4_STABLE_STEP_TIMES_RATE, StepLimit, explain_stop, step_limit, step_size_cause,

@@ -208,31 +208,36 @@ pub fn mode_names(v: &[C64], lambda: C64, dofs: &[DofInfo], omega: f64) -> ModeN
     let share = participation(v, lambda, dofs);
     let mut order: Vec<usize> = (0..dofs.len()).collect();
     order.sort_by(|&a, &b| share[b].total_cmp(&share[a]));
-    let top: Vec<(String, f64)> = order
+    let participation: Vec<(String, f64)> = order
         .iter()
         .take(4)
         .map(|&j| (dofs[j].label.clone(), share[j]))
         .collect();
+    let role = order.first().map_or(DofRole::Airframe, |&j| dofs[j].role);
+    let blades = blade_share(&share, dofs);
+    let named = |label: String, family: String| ModeNames {
+        label,
+        family,
+        participation: participation.clone(),
+        role,
+        blade_share: blades,
+    };
     let Some(read) = reading_dof(&order, &share, dofs) else {
-        return ModeNames::plain("state".into(), top);
+        return named("state".into(), "state".into());
     };
     if let Some(pattern) = blade_pattern(v, lambda, dofs, omega, read, &share) {
         let label = match partner(&share, dofs) {
             Some((role, _)) => format!("{pattern} + {}", partner_name(role)),
             None => pattern.clone(),
         };
-        return ModeNames {
-            label,
-            family: pattern,
-            participation: top,
-        };
+        return named(label, pattern);
     }
     let lead = &dofs[order[0]];
     let mut label = lead.label.clone();
     if order.len() > 1 && share[order[0]] < 0.5 && share[order[1]] > 0.25 {
         label = format!("{} + {}", lead.label, dofs[order[1]].label);
     }
-    ModeNames::plain(label, top)
+    named(label.clone(), label)
 }
 
 /// What [`mode_names`] finds for a mode.
@@ -245,17 +250,10 @@ pub struct ModeNames {
     pub family: String,
     /// The largest energy shares (DOF label, fraction 0..1), largest first, at most 4.
     pub participation: Vec<(String, f64)>,
-}
-
-impl ModeNames {
-    /// Names whose family is the label itself.
-    fn plain(label: String, participation: Vec<(String, f64)>) -> Self {
-        ModeNames {
-            family: label.clone(),
-            label,
-            participation,
-        }
-    }
+    /// The role of the DOF with the largest energy share.
+    pub role: DofRole,
+    /// Energy share of the blade DOFs, 0..1.
+    pub blade_share: f64,
 }
 
 /// The blade pattern a mode read from DOF `read` shows: its multi-blade name, or the
@@ -412,19 +410,9 @@ pub fn mode_from_eigenvector(
     };
     let mut mode = Mode::from_eigenvalue(shown, omega, names.label, names.participation);
     mode.family = names.family;
-    mode.role = lead_role(v, lambda, dofs);
-    mode.blade_share = blade_share(&participation(v, lambda, dofs), dofs);
+    mode.role = names.role;
+    mode.blade_share = names.blade_share;
     mode
-}
-
-/// The role of the DOF with the largest energy share in eigenvector `v` (Airframe if none).
-pub fn lead_role(v: &[C64], lambda: C64, dofs: &[DofInfo]) -> DofRole {
-    let share = participation(v, lambda, dofs);
-    share
-        .iter()
-        .enumerate()
-        .max_by(|a, b| a.1.total_cmp(b.1))
-        .map_or(DofRole::Airframe, |(j, _)| dofs[j].role)
 }
 
 /// The least stable mode (largest real part) of a list, if any.

@@ -60,7 +60,7 @@ mod validate;
 pub use error::{ScenarioError, readable};
 pub use param_table::ParamInfo;
 pub use param_table::number_at;
-pub(crate) use param_table::{check_given, check_table};
+pub(crate) use param_table::{check_given, check_table, param_info};
 pub use presets::{preset_names, preset_source};
 // The helicopter's section lives with its model; its types are re-exported here, where they
 // have always been found.

@@ -27,7 +27,34 @@ pub struct ParamInfo {
     pub help: &'static str,
 }
 
+/// A [`ParamInfo`] from its range as (lower, upper, lower end excluded): the `const`
+/// constructor the models' tables are written with.
+pub(crate) const fn param_info(
+    key: &'static str,
+    label: &'static str,
+    unit: &'static str,
+    range: (f64, f64, bool),
+    group: &'static str,
+    help: &'static str,
+) -> ParamInfo {
+    ParamInfo {
+        key,
+        label,
+        unit,
+        min: range.0,
+        max: range.1,
+        min_open: range.2,
+        group,
+        help,
+    }
+}
+
 impl ParamInfo {
+    /// The allowed range as validation states it in its errors, e.g. "(0, 1e6]".
+    pub fn range_text(&self) -> String {
+        self.range().text()
+    }
+
     /// The allowed range as validation checks it.
     pub(crate) fn range(&self) -> Range {
         Range {

@@ -46,14 +46,21 @@ pub(crate) fn check(key: &str, value: f64, r: &Range) -> Result<(), ScenarioErro
     Err(ScenarioError::OutOfRange {
         key: key.to_string(),
         value,
-        range: format!(
-            "{}{}, {}]",
-            if r.lo_open { "(" } else { "[" },
-            fmt(r.lo),
-            fmt(r.hi)
-        ),
+        range: r.text(),
         unit: r.unit,
     })
+}
+
+impl Range {
+    /// The interval as errors state it, e.g. "(0, 1e6]" or "[-100, 100]".
+    pub(crate) fn text(&self) -> String {
+        format!(
+            "{}{}, {}]",
+            if self.lo_open { "(" } else { "[" },
+            fmt(self.lo),
+            fmt(self.hi)
+        )
+    }
 }
 
 pub(crate) fn fmt(x: f64) -> String {

@@ -6,28 +6,8 @@
 //! (inertia triangles, stops in order, a stand heavier than its hub) stay in `validate.rs`.
 
 use super::params::MAX_BLADES;
-use crate::scenario::ParamInfo;
+use crate::scenario::{ParamInfo, param_info as p};
 use std::f64::consts::PI;
-
-const fn p(
-    key: &'static str,
-    label: &'static str,
-    unit: &'static str,
-    range: (f64, f64, bool),
-    group: &'static str,
-    help: &'static str,
-) -> ParamInfo {
-    ParamInfo {
-        key,
-        label,
-        unit,
-        min: range.0,
-        max: range.1,
-        min_open: range.2,
-        group,
-        help,
-    }
-}
 
 // Ranges: (lower, upper, lower end excluded).
 const MASS: (f64, f64, bool) = (0.0, 1e6, true);

@@ -7,7 +7,7 @@
 //! Nejjari & Puig (2013) and the rotor inertias of the Feedback manual; see
 //! `core/presets/trms.toml` for every number and its source.
 
-use crate::scenario::{ParamInfo, ScenarioError, check_table, inconsistent};
+use crate::scenario::{ParamInfo, ScenarioError, check_table, inconsistent, param_info as p};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -287,26 +287,6 @@ impl Loop {
             }
         }
         self.target + self.step
-    }
-}
-
-const fn p(
-    key: &'static str,
-    label: &'static str,
-    unit: &'static str,
-    range: (f64, f64, bool),
-    group: &'static str,
-    help: &'static str,
-) -> ParamInfo {
-    ParamInfo {
-        key,
-        label,
-        unit,
-        min: range.0,
-        max: range.1,
-        min_open: range.2,
-        group,
-        help,
     }
 }
 
