@@ -9,6 +9,7 @@
 
 use super::dofs::DofInfo;
 use super::helicopter::Helicopter;
+use super::quadrotor::Quadrotor;
 use super::twin_rotor::TwinRotor;
 use crate::integrate::{System, SystemError};
 use crate::scenario::{ModelKind, ModelParams, Scenario, ScenarioError};
@@ -130,6 +131,8 @@ pub enum AnyModel {
     Helicopter(Box<Helicopter>),
     /// The twin-rotor MIMO system.
     TwinRotor(Box<TwinRotor>),
+    /// The multirotor.
+    Quadrotor(Box<Quadrotor>),
 }
 
 macro_rules! each {
@@ -137,6 +140,7 @@ macro_rules! each {
         match $self {
             AnyModel::Helicopter($m) => $e,
             AnyModel::TwinRotor($m) => $e,
+            AnyModel::Quadrotor($m) => $e,
         }
     };
 }
@@ -147,6 +151,7 @@ impl AnyModel {
         Ok(match &s.model {
             ModelParams::Helicopter(_) => AnyModel::Helicopter(Box::new(Helicopter::new(s)?)),
             ModelParams::TwinRotor(_) => AnyModel::TwinRotor(Box::new(TwinRotor::new(s)?)),
+            ModelParams::Quadrotor(_) => AnyModel::Quadrotor(Box::new(Quadrotor::new(s)?)),
         })
     }
 
@@ -170,6 +175,22 @@ impl AnyModel {
     pub fn twin_rotor(&self) -> Option<&TwinRotor> {
         match self {
             AnyModel::TwinRotor(t) => Some(t),
+            _ => None,
+        }
+    }
+
+    /// The multirotor, when it is one.
+    pub fn quadrotor(&self) -> Option<&Quadrotor> {
+        match self {
+            AnyModel::Quadrotor(q) => Some(q),
+            _ => None,
+        }
+    }
+
+    /// The multirotor, mutably.
+    pub fn quadrotor_mut(&mut self) -> Option<&mut Quadrotor> {
+        match self {
+            AnyModel::Quadrotor(q) => Some(q),
             _ => None,
         }
     }

@@ -3,6 +3,7 @@
 
 use super::helicopter::{BodyPose, Helicopter};
 use super::model::{AnyModel, Model};
+use super::quadrotor::Quadrotor;
 use super::twin_rotor::TwinRotor;
 use crate::integrate::{DormandPrince, IntegrationError, Rk4, System, SystemError};
 use crate::scenario::{IntegratorKind, Scenario, ScenarioError};
@@ -178,6 +179,16 @@ impl Simulation {
     /// The twin-rotor system, mutably.
     pub fn twin_rotor_mut(&mut self) -> Option<&mut TwinRotor> {
         self.model.twin_rotor_mut()
+    }
+
+    /// The multirotor, when the scenario builds one.
+    pub fn quadrotor(&self) -> Option<&Quadrotor> {
+        self.model.quadrotor()
+    }
+
+    /// The multirotor, mutably.
+    pub fn quadrotor_mut(&mut self) -> Option<&mut Quadrotor> {
+        self.model.quadrotor_mut()
     }
 
     /// Back to the initial state at t = 0 (inputs are kept).

@@ -18,6 +18,7 @@ const PRESETS: &[(&str, &str)] = &[
     ("hammond-gr", include_str!("../../presets/hammond-gr.toml")),
     ("trms", include_str!("../../presets/trms.toml")),
     ("trms-pid", include_str!("../../presets/trms-pid.toml")),
+    ("quad-hover", include_str!("../../presets/quad-hover.toml")),
 ];
 
 /// Names of the built-in presets, the default first.

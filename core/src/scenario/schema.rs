@@ -3,12 +3,13 @@
 //! presets nevertheless state every number with its unit and source.
 
 use crate::models::helicopter::params::HelicopterParams;
+use crate::models::quadrotor::QuadrotorParams;
 use crate::models::twin_rotor::TwinRotorParams;
 use serde::{Deserialize, Serialize};
 
 /// A complete RotorLab run: its name, run length and integrator, and exactly one model.
 ///
-/// In TOML the model is one section named after it (`[helicopter]`, `[twin_rotor]`); see
+/// In TOML the model is one section named after it (`[helicopter]`, `[twin_rotor]`, `[quadrotor]`); see
 /// [`ScenarioFile`] for the document layout. Keys that address the model (`rotor.lag.damping`,
 /// `beam.pitch_friction`) are relative to that section; `helicopter.rotor.lag.damping` works too.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -31,6 +32,8 @@ pub enum ModelParams {
     Helicopter(Box<HelicopterParams>),
     /// The twin-rotor MIMO system (Feedback 33-220) of paper 002.
     TwinRotor(Box<TwinRotorParams>),
+    /// The multirotor (quad-, hexa- or octorotor) of paper 002.
+    Quadrotor(Box<QuadrotorParams>),
 }
 
 impl Default for ModelParams {
@@ -45,6 +48,7 @@ impl ModelParams {
         match self {
             ModelParams::Helicopter(_) => ModelKind::Helicopter,
             ModelParams::TwinRotor(_) => ModelKind::TwinRotor,
+            ModelParams::Quadrotor(_) => ModelKind::Quadrotor,
         }
     }
 }
@@ -57,17 +61,24 @@ pub enum ModelKind {
     Helicopter,
     /// `[twin_rotor]`: [`TwinRotorParams`].
     TwinRotor,
+    /// `[quadrotor]`: [`QuadrotorParams`].
+    Quadrotor,
 }
 
 impl ModelKind {
     /// Every model, in the order the documentation lists them.
-    pub const ALL: [ModelKind; 2] = [ModelKind::Helicopter, ModelKind::TwinRotor];
+    pub const ALL: [ModelKind; 3] = [
+        ModelKind::Helicopter,
+        ModelKind::TwinRotor,
+        ModelKind::Quadrotor,
+    ];
 
     /// The name of the model's TOML section (and the prefix of its full keys).
     pub fn section(self) -> &'static str {
         match self {
             ModelKind::Helicopter => "helicopter",
             ModelKind::TwinRotor => "twin_rotor",
+            ModelKind::Quadrotor => "quadrotor",
         }
     }
 
@@ -76,6 +87,7 @@ impl ModelKind {
         match self {
             ModelKind::Helicopter => "articulated helicopter",
             ModelKind::TwinRotor => "twin-rotor MIMO system",
+            ModelKind::Quadrotor => "multirotor",
         }
     }
 
@@ -86,6 +98,7 @@ impl ModelKind {
         match self {
             ModelKind::Helicopter => crate::models::helicopter::param_table::TABLES,
             ModelKind::TwinRotor => &[("always", crate::models::twin_rotor::PARAMS)],
+            ModelKind::Quadrotor => &[("always", crate::models::quadrotor::PARAMS)],
         }
     }
 
@@ -99,6 +112,7 @@ impl ModelKind {
         match self {
             ModelKind::Helicopter => ModelParams::Helicopter(Box::default()),
             ModelKind::TwinRotor => ModelParams::TwinRotor(Box::default()),
+            ModelKind::Quadrotor => ModelParams::Quadrotor(Box::default()),
         }
     }
 }
@@ -120,15 +134,19 @@ pub struct ScenarioFile {
     /// `[twin_rotor]`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub twin_rotor: Option<TwinRotorParams>,
+    /// `[quadrotor]`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub quadrotor: Option<QuadrotorParams>,
 }
 
 impl TryFrom<ScenarioFile> for Scenario {
     type Error = String;
     fn try_from(f: ScenarioFile) -> Result<Self, String> {
-        let model = match (f.helicopter, f.twin_rotor) {
-            (Some(h), None) => ModelParams::Helicopter(Box::new(h)),
-            (None, Some(t)) => ModelParams::TwinRotor(Box::new(t)),
-            (None, None) => {
+        let model = match (f.helicopter, f.twin_rotor, f.quadrotor) {
+            (Some(h), None, None) => ModelParams::Helicopter(Box::new(h)),
+            (None, Some(t), None) => ModelParams::TwinRotor(Box::new(t)),
+            (None, None, Some(q)) => ModelParams::Quadrotor(Box::new(q)),
+            (None, None, None) => {
                 return Err(format!(
                     "a scenario needs one model section: {}",
                     model_sections()
@@ -152,9 +170,10 @@ impl TryFrom<ScenarioFile> for Scenario {
 
 impl From<Scenario> for ScenarioFile {
     fn from(s: Scenario) -> Self {
-        let (helicopter, twin_rotor) = match s.model {
-            ModelParams::Helicopter(h) => (Some(*h), None),
-            ModelParams::TwinRotor(t) => (None, Some(*t)),
+        let (helicopter, twin_rotor, quadrotor) = match s.model {
+            ModelParams::Helicopter(h) => (Some(*h), None, None),
+            ModelParams::TwinRotor(t) => (None, Some(*t), None),
+            ModelParams::Quadrotor(q) => (None, None, Some(*q)),
         };
         ScenarioFile {
             name: s.name,
@@ -162,6 +181,7 @@ impl From<Scenario> for ScenarioFile {
             run: s.run,
             helicopter,
             twin_rotor,
+            quadrotor,
         }
     }
 }
@@ -210,6 +230,22 @@ impl Scenario {
     pub fn twin_rotor(&self) -> Option<&TwinRotorParams> {
         match &self.model {
             ModelParams::TwinRotor(t) => Some(t),
+            _ => None,
+        }
+    }
+
+    /// The multirotor parameters, when the scenario builds one.
+    pub fn quadrotor(&self) -> Option<&QuadrotorParams> {
+        match &self.model {
+            ModelParams::Quadrotor(q) => Some(q),
+            _ => None,
+        }
+    }
+
+    /// The multirotor parameters, mutably.
+    pub fn quadrotor_mut(&mut self) -> Option<&mut QuadrotorParams> {
+        match &mut self.model {
+            ModelParams::Quadrotor(q) => Some(q),
             _ => None,
         }
     }

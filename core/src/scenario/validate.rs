@@ -114,6 +114,7 @@ impl Scenario {
         match &self.model {
             ModelParams::Helicopter(h) => h.validate(),
             ModelParams::TwinRotor(t) => t.validate(),
+            ModelParams::Quadrotor(q) => q.validate(),
         }
     }
 }
