@@ -126,7 +126,15 @@ fn params_prints_each_models_table_with_the_ranges_validation_checks() {
     assert!(text.contains("| `beam.main_arm` | m | (0, 2] |"), "{text}");
 
     let o = rotorlab(&["params", "quadrotor"]);
+    assert!(o.status.success());
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(text.contains("| `rotors.thrust` | N·s²/rad² |"), "{text}");
+
+    let o = rotorlab(&["params", "submarine"]);
     assert!(!o.status.success());
     let e = String::from_utf8_lossy(&o.stderr);
-    assert!(e.contains("helicopter") && e.contains("twin_rotor"), "{e}");
+    assert!(
+        e.contains("helicopter") && e.contains("twin_rotor") && e.contains("quadrotor"),
+        "{e}"
+    );
 }

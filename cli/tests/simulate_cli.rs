@@ -31,7 +31,11 @@ fn presets_lists_every_preset() {
             "seed-lag-cg",
             "hammond-gr",
             "trms",
-            "trms-pid"
+            "trms-pid",
+            "quad-hover",
+            "quad-altitude",
+            "quad-square",
+            "quad-figure8"
         ]
     );
 }

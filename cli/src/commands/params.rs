@@ -18,7 +18,7 @@ struct Row<'a> {
     help: &'a str,
 }
 
-/// Prints the table of the model whose section is `model` (`helicopter`, `twin_rotor`), as
+/// Prints the table of the model whose section is `model` (`helicopter`, `twin_rotor`, `quadrotor`), as
 /// Markdown or, with `json`, as an array of rows.
 pub fn run(model: &str, json: bool) -> Result<(), String> {
     let kind = ModelKind::from_section(model).ok_or_else(|| {

@@ -14,7 +14,8 @@ pub struct StepArgs {
     /// The scenario and its `--set` overrides.
     #[command(flatten)]
     pub scenario: ScenarioArgs,
-    /// Which set-point (for the twin-rotor system `pitch` or `yaw`); default: the first closed loop.
+    /// Which set-point (twin-rotor system: `pitch`, `yaw`; multirotor: `altitude`, `x`, `y`,
+    /// `yaw`); default: the first closed loop that steps.
     #[arg(long)]
     pub axis: Option<String>,
     /// Write the response as CSV (time_s, reference, response) to this file.
@@ -29,7 +30,7 @@ pub fn run(args: &StepArgs) -> Result<(), String> {
     let setpoints = sim.model().setpoints();
     if setpoints.is_empty() {
         return Err(format!(
-            "the {} has no set-point to step (the twin-rotor presets `trms`, `trms-pid` have)",
+            "the {} has no set-point to step (the twin-rotor and multirotor presets have)",
             s.kind().title()
         ));
     }
@@ -38,17 +39,21 @@ pub fn run(args: &StepArgs) -> Result<(), String> {
             let names: Vec<&str> = setpoints.iter().map(|p| p.name).collect();
             format!("--axis {a}: the set-points are {}", names.join(", "))
         })?,
-        None => *setpoints.iter().find(|p| p.closed).ok_or_else(|| {
-            format!(
-                "no loop is closed in this scenario: close one, e.g. --set control.{}.enabled=true",
-                setpoints[0].name
-            )
-        })?,
+        None => *setpoints
+            .iter()
+            .find(|p| p.closed && p.steps)
+            .or_else(|| setpoints.iter().find(|p| p.closed))
+            .ok_or_else(|| {
+                format!(
+                    "no loop is closed in this scenario: close one, e.g. --set {}",
+                    setpoints[0].close_with
+                )
+            })?,
     };
     if !sp.closed {
         return Err(format!(
-            "the {0} loop is open: --set control.{0}.enabled=true closes it",
-            sp.name
+            "the {} loop is open: --set {} closes it",
+            sp.name, sp.close_with
         ));
     }
     let names = sim.channel_names().to_vec();
@@ -79,9 +84,8 @@ pub fn run(args: &StepArgs) -> Result<(), String> {
     // The first change of the reference is the step; a later change (a square wave) ends it.
     let Some(k) = (1..r.len()).find(|&i| r[i] != r[0]) else {
         return Err(format!(
-            "the {0} set-point does not step within the run (run.duration = {1} s): set \
-             control.{0}.step (rad) and control.{0}.step_time (s) below it",
-            sp.name, s.run.duration
+            "the {} set-point does not step within the run (run.duration = {} s): set {} below it",
+            sp.name, s.run.duration, sp.step_keys
         ));
     };
     let end = (k + 1..r.len()).find(|&i| r[i] != r[k]).unwrap_or(r.len());

@@ -96,6 +96,13 @@ pub struct Setpoint {
     pub reference: &'static str,
     /// Whether the loop is closed in this scenario.
     pub closed: bool,
+    /// Whether the scenario steps this set-point (a nonzero step).
+    pub steps: bool,
+    /// The keys that make it step, for messages, e.g. `control.pitch.step (rad) and
+    /// control.pitch.step_time (s)`.
+    pub step_keys: &'static str,
+    /// The override that closes the loop, for messages, e.g. `control.pitch.enabled=true`.
+    pub close_with: &'static str,
 }
 
 /// A model as the simulation, the studies and the front ends see it.

@@ -19,6 +19,18 @@ const PRESETS: &[(&str, &str)] = &[
     ("trms", include_str!("../../presets/trms.toml")),
     ("trms-pid", include_str!("../../presets/trms-pid.toml")),
     ("quad-hover", include_str!("../../presets/quad-hover.toml")),
+    (
+        "quad-altitude",
+        include_str!("../../presets/quad-altitude.toml"),
+    ),
+    (
+        "quad-square",
+        include_str!("../../presets/quad-square.toml"),
+    ),
+    (
+        "quad-figure8",
+        include_str!("../../presets/quad-figure8.toml"),
+    ),
 ];
 
 /// Names of the built-in presets, the default first.

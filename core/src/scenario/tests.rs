@@ -20,7 +20,11 @@ fn every_preset_parses_and_validates() {
             "seed-lag-cg",
             "hammond-gr",
             "trms",
-            "trms-pid"
+            "trms-pid",
+            "quad-hover",
+            "quad-altitude",
+            "quad-square",
+            "quad-figure8"
         ]
     );
     for name in names {

@@ -109,7 +109,7 @@ pub(crate) fn channels(rotors: usize) -> (Vec<String>, Vec<&'static str>) {
 }
 
 /// Label weight of a rotor speed, per kg·m² of the airframe's roll inertia.
-const SPEED_LABEL_WEIGHT: f64 = 1e-6;
+const SPEED_LABEL_WEIGHT: f64 = 1e-8;
 /// Label weight of a controller state, per kg·m² of the airframe's roll inertia.
 const CONTROLLER_LABEL_WEIGHT: f64 = 1e-3;
 
@@ -150,8 +150,8 @@ impl Linearizable for Quadrotor {
             DofInfo::plain("roll", 0, Some(6), f.inertia_xx),
             DofInfo::plain("pitch", 1, Some(7), f.inertia_yy),
             DofInfo::plain("yaw", 2, Some(8), f.inertia_zz),
-            DofInfo::plain("x (body)", 3, Some(9), f.mass * f.arm * f.arm),
-            DofInfo::plain("y (body)", 4, Some(10), f.mass * f.arm * f.arm),
+            DofInfo::plain("x position", 3, Some(9), f.mass * f.arm * f.arm),
+            DofInfo::plain("y position", 4, Some(10), f.mass * f.arm * f.arm),
             DofInfo::plain("height", 5, Some(11), f.mass * f.arm * f.arm),
         ];
         for k in 0..self.rotors().len() {
@@ -253,19 +253,48 @@ impl Model for Quadrotor {
         x[MOTORS]
     }
     fn setpoints(&self) -> Vec<Setpoint> {
-        let closed = self.params().control.mode != ControlMode::Manual;
+        let c = &self.params().control;
+        let closed = c.mode != ControlMode::Manual;
+        let step = c.step;
         [
-            ("altitude", "z", "z_ref"),
-            ("x", "x", "x_ref"),
-            ("y", "y", "y_ref"),
-            ("yaw", "yaw", "yaw_ref"),
+            (
+                "altitude",
+                "z",
+                "z_ref",
+                step.z,
+                "control.step.z (m) and control.step_time (s)",
+            ),
+            (
+                "x",
+                "x",
+                "x_ref",
+                step.x,
+                "control.step.x (m) and control.step_time (s)",
+            ),
+            (
+                "y",
+                "y",
+                "y_ref",
+                step.y,
+                "control.step.y (m) and control.step_time (s)",
+            ),
+            (
+                "yaw",
+                "yaw",
+                "yaw_ref",
+                step.yaw,
+                "control.step.yaw (rad) and control.step_time (s)",
+            ),
         ]
         .into_iter()
-        .map(|(name, channel, reference)| Setpoint {
+        .map(|(name, channel, reference, size, step_keys)| Setpoint {
             name,
             channel,
             reference,
             closed,
+            steps: size != 0.0,
+            step_keys,
+            close_with: "control.mode=cascaded",
         })
         .collect()
     }
@@ -281,14 +310,20 @@ impl Model for Quadrotor {
         }
         let c = &self.params().control.cascade;
         if let Some(k) = self.layout.velocity_integral {
-            for (a, ki) in [c.velocity_ki, c.velocity_ki, c.climb_ki].into_iter().enumerate() {
+            for (a, ki) in [c.velocity_ki, c.velocity_ki, c.climb_ki]
+                .into_iter()
+                .enumerate()
+            {
                 if ki == 0.0 {
                     frozen.push(k + a - 1);
                 }
             }
         }
         if let Some(k) = self.layout.rate_integral {
-            for (a, ki) in [c.rate_ki, c.rate_ki, c.yaw_rate_ki].into_iter().enumerate() {
+            for (a, ki) in [c.rate_ki, c.rate_ki, c.yaw_rate_ki]
+                .into_iter()
+                .enumerate()
+            {
                 if ki == 0.0 {
                     frozen.push(k + a - 1);
                 }

@@ -338,7 +338,8 @@ impl Quadrotor {
                 } else {
                     // Position → velocity.
                     let e = target - pos;
-                    let mut v_ref = ff + Vector3::new(c.position_kp * e.x, c.position_kp * e.y, 0.0);
+                    let mut v_ref =
+                        ff + Vector3::new(c.position_kp * e.x, c.position_kp * e.y, 0.0);
                     let horizontal = v_ref.xy().norm();
                     if horizontal > c.max_speed {
                         v_ref.x *= c.max_speed / horizontal;
@@ -347,7 +348,10 @@ impl Quadrotor {
                     v_ref.z = (ff.z + c.altitude_kp * e.z).clamp(-c.max_climb, c.max_climb);
                     // Velocity → acceleration (PI, the integral limited).
                     let ev = v_ref - vel;
-                    let k = self.layout.velocity_integral.expect("the cascade has its integrals");
+                    let k = self
+                        .layout
+                        .velocity_integral
+                        .expect("the cascade has its integrals");
                     let kp = Vector3::new(c.velocity_kp, c.velocity_kp, c.climb_kp);
                     let ki = Vector3::new(c.velocity_ki, c.velocity_ki, c.climb_ki);
                     let a_i = integral_term(x, dx, k, &ki, &ev, c.velocity_integral_limit);
@@ -383,7 +387,10 @@ impl Quadrotor {
                 }
                 // Rates → angular acceleration (PI), then torque τ = J α + ω × J ω.
                 let ew = w_ref - w;
-                let k = self.layout.rate_integral.expect("the cascade has its integrals");
+                let k = self
+                    .layout
+                    .rate_integral
+                    .expect("the cascade has its integrals");
                 let kp = Vector3::new(c.rate_kp, c.rate_kp, c.yaw_rate_kp);
                 let ki = Vector3::new(c.rate_ki, c.rate_ki, c.yaw_rate_ki);
                 let alpha_i = integral_term(x, dx, k, &ki, &ew, c.rate_integral_limit);
@@ -402,7 +409,9 @@ impl Quadrotor {
         let u = [thrust, torque.x, torque.y, torque.z];
         for (o, row) in out.iter_mut().zip(&self.mix) {
             let w2: f64 = row.iter().zip(&u).map(|(a, b)| a * b).sum();
-            *o = w2.clamp(r.speed_min * r.speed_min, r.speed_max * r.speed_max).sqrt();
+            *o = w2
+                .clamp(r.speed_min * r.speed_min, r.speed_max * r.speed_max)
+                .sqrt();
         }
     }
 
@@ -447,7 +456,8 @@ impl Quadrotor {
         }
         let d = &p.drag;
         let drag = Vector3::new(-d.x * v_air.x, -d.y * v_air.y, -d.z * v_air.z);
-        self.data.add_body_force_at_point(body, Vector3::zeros(), drag);
+        self.data
+            .add_body_force_at_point(body, Vector3::zeros(), drag);
         let damping = Vector3::new(-d.roll * w_body.x, -d.pitch * w_body.y, -d.yaw * w_body.z);
         let torque = damping + Vector3::new(0.0, 0.0, yaw_torque);
         self.data.add_body_wrench(
@@ -650,8 +660,19 @@ impl System for Quadrotor {
 
     fn state_name(&self, i: usize) -> String {
         const PLANT: [&str; MOTORS] = [
-            "x", "y", "z", "qw", "qx", "qy", "qz", "roll_rate", "pitch_rate", "yaw_rate", "u",
-            "v", "w",
+            "x",
+            "y",
+            "z",
+            "qw",
+            "qx",
+            "qy",
+            "qz",
+            "roll_rate",
+            "pitch_rate",
+            "yaw_rate",
+            "u",
+            "v",
+            "w",
         ];
         if i < MOTORS {
             return PLANT[i].into();
@@ -664,8 +685,18 @@ impl System for Quadrotor {
 
     fn tangent_name(&self, i: usize) -> String {
         const PLANT: [&str; 12] = [
-            "roll", "pitch", "yaw", "x_body", "y_body", "z_body", "roll_rate", "pitch_rate",
-            "yaw_rate", "u", "v", "w",
+            "roll",
+            "pitch",
+            "yaw",
+            "x_body",
+            "y_body",
+            "z_body",
+            "roll_rate",
+            "pitch_rate",
+            "yaw_rate",
+            "u",
+            "v",
+            "w",
         ];
         if i < 12 {
             return PLANT[i].into();

@@ -119,7 +119,9 @@ fn a_heading_step_speeds_up_the_rotors_that_turn_against_it() {
     assert!(x[MOTORS] > w_h + 1.0 && x[MOTORS + 2] > w_h + 1.0);
     assert!(x[MOTORS + 1] < w_h - 1.0 && x[MOTORS + 3] < w_h - 1.0);
     // The total thrust barely changes: the yaw comes from the torques alone.
-    let thrust: f64 = (0..4).map(|k| m.params().rotors.thrust * x[MOTORS + k].powi(2)).sum();
+    let thrust: f64 = (0..4)
+        .map(|k| m.params().rotors.thrust * x[MOTORS + k].powi(2))
+        .sum();
     let weight = m.params().frame.mass * 9.81;
     assert!((thrust - weight).abs() < 0.01 * weight);
     // And the airframe has begun to turn counterclockwise.
@@ -187,10 +189,18 @@ fn on_the_ground_with_motors_off_it_rests_on_its_feet() {
     let (mut m, x) = run(&s, 3.0);
     // Each foot carries a quarter of the weight: it sinks mg/(4k).
     let z = leg - weight / (4.0 * k);
-    assert!((x[POSITION + 2] - z).abs() < 1e-6, "{} vs {z}", x[POSITION + 2]);
+    assert!(
+        (x[POSITION + 2] - z).abs() < 1e-6,
+        "{} vs {z}",
+        x[POSITION + 2]
+    );
     let mut out = vec![0.0; m.channel_names().len()];
     m.sample(3.0, &x, &mut out).unwrap();
-    let i = m.channel_names().iter().position(|c| c == "ground_force").unwrap();
+    let i = m
+        .channel_names()
+        .iter()
+        .position(|c| c == "ground_force")
+        .unwrap();
     assert!((out[i] - weight).abs() < 1e-6 * weight);
 }
 
@@ -242,16 +252,22 @@ fn the_feedback_linearized_altitude_step_is_the_second_order_closed_form() {
 #[test]
 fn the_linearized_altitude_loop_has_the_closed_form_poles() {
     let (s, kp, kd) = linearized_step();
-    let report =
-        crate::analysis::scenario_modes(&s, OperatingPoint::Equilibrium, crate::analysis::Frame::Auto)
-            .unwrap();
+    let report = crate::analysis::scenario_modes(
+        &s,
+        OperatingPoint::Equilibrium,
+        crate::analysis::Frame::Auto,
+    )
+    .unwrap();
     let (re, im) = (-kd / 2.0, (kp - kd * kd / 4.0).sqrt());
     let nearest = report
         .modes
         .iter()
         .map(|m| ((m.eigenvalue().re - re).powi(2) + (m.eigenvalue().im.abs() - im).powi(2)).sqrt())
         .fold(f64::INFINITY, f64::min);
-    assert!(nearest < 0.01 * (re * re + im * im).sqrt(), "off by {nearest}");
+    assert!(
+        nearest < 0.01 * (re * re + im * im).sqrt(),
+        "off by {nearest}"
+    );
 }
 
 #[test]
@@ -344,7 +360,11 @@ fn every_schema_number_has_a_parameter_table_entry_and_back() {
         assert!(PARAMS.iter().any(|p| p.key == k), "{k} has no table entry");
     }
     for p in PARAMS {
-        assert!(keys.iter().any(|k| k == p.key), "{} is not in the schema", p.key);
+        assert!(
+            keys.iter().any(|k| k == p.key),
+            "{} is not in the schema",
+            p.key
+        );
     }
 }
 

@@ -237,12 +237,18 @@ impl Model for TwinRotor {
                 channel: "pitch",
                 reference: "pitch_ref",
                 closed: self.pitch_loop.is_some(),
+                steps: self.params().control.pitch.step != 0.0,
+                step_keys: "control.pitch.step (rad) and control.pitch.step_time (s)",
+                close_with: "control.pitch.enabled=true",
             },
             Setpoint {
                 name: "yaw",
                 channel: "yaw",
                 reference: "yaw_ref",
                 closed: self.yaw_loop.is_some(),
+                steps: self.params().control.yaw.step != 0.0,
+                step_keys: "control.yaw.step (rad) and control.yaw.step_time (s)",
+                close_with: "control.yaw.enabled=true",
             },
         ]
     }
