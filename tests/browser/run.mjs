@@ -305,7 +305,7 @@ async function drawsIn(page, lesson, regionName, shotName) {
 async function testLessons(base, figures) {
   console.log("\n# lessons (WebGL2)");
   const { context } = await launch(BACKENDS[0].flags);
-  const lessons = ["spinup", "offset", "lag-cg", "modes", "ground-resonance", "trms-pid", "trms-coupling"];
+  const lessons = ["spinup", "offset", "lag-cg", "modes", "ground-resonance", "trms-pid", "trms-coupling", "quad-mixing", "quad-altitude", "quad-mission"];
   try {
     for (const id of lessons) {
       const { page, lines } = await openLesson(context, base, `lesson=${id}`);
@@ -350,6 +350,24 @@ async function testLessons(base, figures) {
         await page.waitForTimeout(500);
         const locus = await drawsIn(page, "trms-pid", "plot", "lesson-trms-pid-locus.png");
         check(locus.distinct > 20, `trms-pid: closed-loop poles against k_p drawn (${done.locus_progress[1]} points)`);
+      } finally {
+        await page.close();
+      }
+    }
+
+    // Quadrotor: the feedback-linearized altitude loop follows its 1 m step (at t = 1 s) in the
+    // page, and the root locus sweeps its k_p.
+    {
+      const { page } = await openLesson(context, base, "lesson=quad-altitude&speed=max");
+      try {
+        const st = await waitFor(page, "the altitude step", (s) => s.sim_time > 8);
+        const z = (st.plotted.find(([n]) => n === "z") || [null, NaN])[1];
+        check(Math.abs(z - 2.0) < 0.01, `quad-altitude: the quadrotor climbs to its 2 m set-point (z ${z.toFixed(3)} m at t = ${st.sim_time.toFixed(1)} s)`);
+        await clickWidget(page, "tab:Root locus & modes");
+        const done = await waitFor(page, "the altitude root locus", (s) => s.locus_progress[1] > 0 && s.locus_progress[0] === s.locus_progress[1]);
+        await page.waitForTimeout(500);
+        const locus = await drawsIn(page, "quad-altitude", "plot", "lesson-quad-altitude-locus.png");
+        check(locus.distinct > 20, `quad-altitude: closed-loop poles against k_p drawn (${done.locus_progress[1]} points)`);
       } finally {
         await page.close();
       }
@@ -446,7 +464,7 @@ async function testPhone(base) {
     viewport: { width: 390, height: 844 },
   });
   try {
-    for (const id of ["spinup", "trms-pid"]) {
+    for (const id of ["spinup", "trms-pid", "quad-mission"]) {
       const { page, lines } = await openLesson(context, base, `lesson=${id}`);
       try {
         await page.waitForTimeout(2000);

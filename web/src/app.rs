@@ -80,6 +80,7 @@ pub struct RotorLabApp {
     pub(crate) scene: HelicopterScene,
     /// The twin-rotor rig's 3D scene (used when the scenario builds the TRMS).
     pub(crate) trms_scene: TwinRotorScene,
+    pub(crate) quad_scene: crate::quadrotor::QuadrotorScene,
     pub(crate) camera: OrbitCamera,
     pub(crate) exaggeration: f64,
     /// On a narrow screen (a phone), whether the lesson panel is shown instead of the views.
@@ -159,6 +160,7 @@ impl RotorLabApp {
             },
             scene: HelicopterScene::default(),
             trms_scene: TwinRotorScene::default(),
+            quad_scene: Default::default(),
             camera: OrbitCamera::framing(5.0),
             exaggeration: 1.0,
             side_open: false,
@@ -204,14 +206,25 @@ impl RotorLabApp {
         self.views.spectrogram = SpectrogramView::new(blades, self.top_rotor_speed());
         self.scene.reset();
         self.trms_scene.reset();
+        self.quad_scene.reset();
+        let quad_frame = self.session.runner().ok().and_then(|r| {
+            r.simulation()
+                .quadrotor()
+                .map(crate::quadrotor::scene::framing)
+        });
         let radius = if self.session.scenario().twin_rotor().is_some() {
             crate::twin_rotor::SCENE_RADIUS
+        } else if let Some((_, radius)) = quad_frame {
+            radius
         } else {
             self.session.runner_mut().map_or(5.0, |r| {
                 helicopter_scene::scene_radius(r.simulation_mut().body_poses())
             }) as f32
         };
         self.camera = OrbitCamera::framing(radius);
+        if let Some((center, _)) = quad_frame {
+            self.camera.target = center;
+        }
         self.exaggeration = lesson.spec().exaggeration;
         let (from, to, fixed_frame) = lesson.spec().fan;
         self.views.campbell = CampbellView::new(from, to, fixed_frame);
@@ -289,6 +302,7 @@ impl RotorLabApp {
         self.views.spectrogram.reset();
         self.scene.reset();
         self.trms_scene.reset();
+        self.quad_scene.reset();
     }
 
     /// Simulated time, s.

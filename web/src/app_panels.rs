@@ -120,9 +120,13 @@ impl RotorLabApp {
             ui.separator();
             ui.monospace(format!("{:5.1}× real time", self.real_time_factor));
             ui.separator();
-            // The helicopter's rotor speed Ω; the twin rotor's main rotor speed ω_m.
-            let symbol = if self.session.scenario().helicopter().is_some() {
+            // The helicopter's rotor speed Ω; the twin rotor's main rotor speed ω_m; the
+            // multirotor's rotor 1.
+            let scenario = self.session.scenario();
+            let symbol = if scenario.helicopter().is_some() {
                 "Ω"
+            } else if scenario.quadrotor().is_some() {
+                "rotor 1 ω"
             } else {
                 "main rotor ω"
             };
@@ -190,6 +194,7 @@ impl RotorLabApp {
                 self.views.spectrogram.reset();
                 self.scene.reset();
                 self.trms_scene.reset();
+                self.quad_scene.reset();
                 self.entry = None;
             }
             self.note_widget("reset_preset", r.rect);
@@ -204,7 +209,10 @@ impl RotorLabApp {
             .key_params()
             .iter()
             .filter_map(|k| all_params().find(|p| p.key == *k))
-            .filter(|p| self.session.scenario().get(p.key).is_ok())
+            .filter(|p| {
+                self.session.scenario().get(p.key).is_ok()
+                    && params::acts(self.session.scenario(), p.key)
+            })
             .collect();
         if !key_params.is_empty() {
             ui.label(egui::RichText::new("This lesson's controls").strong());
@@ -224,6 +232,7 @@ impl RotorLabApp {
                     p.group == group
                         && !self.session.lesson.key_params().contains(&p.key)
                         && self.session.scenario().get(p.key).is_ok()
+                        && params::acts(self.session.scenario(), p.key)
                 })
                 .collect();
             if specs.is_empty() {
@@ -524,6 +533,14 @@ impl RotorLabApp {
                 if let Some(trms) = sim.twin_rotor() {
                     self.trms_scene
                         .instances(trms, sim.time(), sim.state(), &mut instances);
+                } else if let Some(quad) = sim.quadrotor() {
+                    if crate::quadrotor::scene::follows(quad) {
+                        let x = sim.state();
+                        let at = glam::Vec3::new(x[0] as f32, x[1] as f32, x[2] as f32);
+                        self.camera.target = at;
+                    }
+                    self.quad_scene
+                        .instances(quad, sim.time(), sim.state(), &mut instances);
                 } else {
                     let poses = sim.body_poses();
                     self.scene.instances(poses, exaggeration, &mut instances);

@@ -94,6 +94,7 @@ pub struct LessonSpec {
 const PACKS: &[&[LessonSpec]] = &[
     crate::helicopter::lessons::LESSONS,
     crate::twin_rotor::lessons::LESSONS,
+    crate::quadrotor::lessons::LESSONS,
 ];
 
 /// A lesson: a handle to its [`LessonSpec`] in a model pack.

@@ -11,6 +11,7 @@ pub mod lesson;
 mod mode_shape;
 mod params;
 mod plot_export;
+pub mod quadrotor;
 pub mod render;
 mod runner;
 mod session;

@@ -22,11 +22,19 @@ pub enum Group {
     Beam,
     /// Twin-rotor: the DC motors.
     Motors,
+    /// Multirotor: set-points and the flight controller's gains.
+    Flight,
+    /// Multirotor: frame and rotors.
+    Vehicle,
+    /// Multirotor: steady wind and the gust.
+    Wind,
+    /// Multirotor: the waypoint mission.
+    Mission,
 }
 
 impl Group {
     /// Every group in display order.
-    pub const ALL: [Group; 7] = [
+    pub const ALL: [Group; 11] = [
         Group::Rotor,
         Group::Hinges,
         Group::Fuselage,
@@ -34,6 +42,10 @@ impl Group {
         Group::Loops,
         Group::Beam,
         Group::Motors,
+        Group::Flight,
+        Group::Vehicle,
+        Group::Wind,
+        Group::Mission,
     ];
 
     /// Heading of the group.
@@ -46,6 +58,21 @@ impl Group {
             Group::Loops => "Voltages and loops",
             Group::Beam => "Beam and counterweight",
             Group::Motors => "Motors",
+            Group::Flight => "Flight controller",
+            Group::Vehicle => "Frame and rotors",
+            Group::Wind => "Wind and gust",
+            Group::Mission => "Mission",
+        }
+    }
+
+    /// The model whose panel the group belongs to (its keys are in that model's table).
+    pub fn model(self) -> ModelKind {
+        match self {
+            Group::Rotor | Group::Hinges | Group::Fuselage | Group::Control => {
+                ModelKind::Helicopter
+            }
+            Group::Loops | Group::Beam | Group::Motors => ModelKind::TwinRotor,
+            Group::Flight | Group::Vehicle | Group::Wind | Group::Mission => ModelKind::Quadrotor,
         }
     }
 }
@@ -69,9 +96,11 @@ pub struct ParamSpec {
 impl ParamSpec {
     /// The key's entry in its model's parameter table.
     pub fn info(&self) -> Option<&'static ParamInfo> {
-        ModelKind::ALL
+        self.group
+            .model()
+            .param_tables()
             .iter()
-            .flat_map(|k| k.param_tables().iter().flat_map(|(_, t)| t.iter()))
+            .flat_map(|(_, t)| t.iter())
             .find(|c| c.key == self.key)
     }
 
@@ -103,6 +132,13 @@ pub fn all_params() -> impl Iterator<Item = &'static ParamSpec> {
     crate::helicopter::panel::PARAMS
         .iter()
         .chain(crate::twin_rotor::panel::PARAMS)
+        .chain(crate::quadrotor::panel::PARAMS)
+}
+
+/// Whether the panel key `key` acts in scenario `s` (a model pack may hide the keys of a
+/// controller that is not flying).
+pub fn acts(s: &rotorlab::scenario::Scenario, key: &str) -> bool {
+    crate::quadrotor::panel::acts(s, key)
 }
 
 /// Parses typed entry: a number, optionally followed by the unit. Returns the value or a reason

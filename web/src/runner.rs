@@ -308,6 +308,11 @@ impl SimRunner {
         self.spectrogram.as_ref()
     }
 
+    /// The simulation.
+    pub fn simulation(&self) -> &Simulation {
+        &self.sim
+    }
+
     /// The simulation (for body poses).
     pub fn simulation_mut(&mut self) -> &mut Simulation {
         &mut self.sim

@@ -19,6 +19,35 @@ pub const LOCUS_PARAMS: &[(&str, &str, &str, f64, f64)] = &[
     ("control.pitch.ki", "pitch gain k_i", "V/(rad·s)", 0.0, 2.0),
     ("control.yaw.kp", "yaw gain k_p", "V/rad", 0.5, 8.0),
     ("control.decoupling", "decoupling", "V/V", 0.0, 2.0),
+    (
+        "control.linearized.altitude_kp",
+        "altitude k_p",
+        "1/s²",
+        0.5,
+        20.0,
+    ),
+    (
+        "control.linearized.altitude_kd",
+        "altitude k_d",
+        "1/s",
+        0.5,
+        8.0,
+    ),
+    ("control.cascade.rate_kp", "rate gain", "1/s", 2.0, 40.0),
+    (
+        "control.cascade.attitude_kp",
+        "attitude gain",
+        "1/s",
+        1.0,
+        15.0,
+    ),
+    (
+        "control.cascade.velocity_kp",
+        "velocity gain",
+        "1/s",
+        0.5,
+        8.0,
+    ),
 ];
 
 /// The selected root: point index and branch.
@@ -110,7 +139,10 @@ impl ModesView {
     /// normalization and the flap/lag filter only for a bladed rotor.
     pub fn for_scenario(scenario: &Scenario) -> Self {
         let offered: Vec<usize> = (0..LOCUS_PARAMS.len())
-            .filter(|&i| scenario.get(LOCUS_PARAMS[i].0).is_ok())
+            .filter(|&i| {
+                let key = LOCUS_PARAMS[i].0;
+                scenario.get(key).is_ok() && crate::params::acts(scenario, key)
+            })
             .collect();
         let param = offered.first().copied().unwrap_or(0);
         let bladed = scenario.helicopter().is_some();
@@ -127,7 +159,7 @@ impl ModesView {
         }
     }
 
-    /// Whether the filter ("flap & lag only", "beam modes only") keeps mode `m`.
+    /// Whether the filter ("flap & lag only", "airframe modes only") keeps mode `m`.
     fn is_shown(&self, m: &Mode) -> bool {
         if self.bladed {
             is_rotor_mode(m)
@@ -232,7 +264,7 @@ impl ModesView {
                 ui.checkbox(&mut self.normalize, "divide by Ω");
                 ui.checkbox(&mut self.rotor_only, "flap & lag only");
             } else {
-                ui.checkbox(&mut self.rotor_only, "beam modes only");
+                ui.checkbox(&mut self.rotor_only, "airframe modes only");
             }
             self.analysis.progress_ui(ui);
         });

@@ -251,6 +251,12 @@ impl Quadrotor {
         Self::attitude(x) * vec3(x, BODY_VELOCITY)
     }
 
+    /// The position and heading the controller flies to at (t, x): the set-point, or the
+    /// mission's guide point.
+    pub fn reference_at(&self, t: f64, x: &[f64]) -> Point {
+        self.reference(t, x).0
+    }
+
     /// The reference (position and heading) the controller flies to at (t, x), and the
     /// guide point's velocity (feed-forward, world axes, m/s) and rate ṡ on a mission.
     fn reference(&self, t: f64, x: &[f64]) -> (Point, Vector3<f64>, f64) {
@@ -481,9 +487,8 @@ impl Quadrotor {
             self.tree.configuration_rate(q, v, &mut out[..7]);
         }
         out[nq..nq + 6].copy_from_slice(&self.data.qdd);
-        for i in MOTORS..self.layout.n {
-            out[i - off] = dx[i];
-        }
+        let n = self.layout.n;
+        out[MOTORS - off..n - off].copy_from_slice(&dx[MOTORS..n]);
         let pos = [x[POSITION], x[POSITION + 1], x[POSITION + 2]];
         Ok(Loads {
             thrust: thrust_total,

@@ -310,7 +310,8 @@ fn a_square_mission_reaches_every_waypoint_within_its_radius() {
 
 #[test]
 fn bad_frames_and_missions_are_refused_by_name() {
-    let cases: [(&str, fn(&mut QuadrotorParams)); 5] = [
+    type Breaker = fn(&mut QuadrotorParams);
+    let cases: [(&str, Breaker); 5] = [
         ("rotors.count", |p| p.rotors.count = 5),
         ("frame.inertia_zz", |p| p.frame.inertia_zz = 1.0),
         ("rotors.speed_min", |p| p.rotors.speed_min = 3000.0),
