@@ -77,9 +77,9 @@ pub const MISSION: LessonSpec = LessonSpec {
 
 /// "Hover and mixing".
 pub const MIXING_TEXT: [&str; 3] = [
-    "Predict: a quadrotor has four fixed rotors and no swashplate. To roll, to pitch, to climb it changes their speeds. Which rotors must speed up to turn it counterclockwise (seen from above), and why should yaw be its weakest axis?",
+    "Predict: a quadrotor has four fixed rotors and no swashplate. To roll, to pitch, to climb it changes their speeds. Which rotors must speed up to turn it counterclockwise (seen from above), and why is yaw the weak axis of most quadrotors?",
     "Try: press Play. At t = 2 s the heading set-point turns by 0.5 rad: watch the four rotor speeds in the time history (orange discs turn clockwise, blue ones counterclockwise). Then step the target x or height in the panel and see which pairs change. Halve the drag torque k_m and turn again.",
-    "Explain: thrust F = k_η ω² and each motor's reaction torque Q = k_m ω² against its rotor's spin. At hover every rotor runs at √(mg/4k_η) and the clockwise and counterclockwise torques cancel. To yaw counterclockwise the clockwise pair speeds up and the other slows: the thrust stays, the torques no longer cancel. Roll and pitch use the thrust difference times the arm; yaw only the small k_m, about 30 times weaker per unit of speed change, so it is the slow axis.",
+    "Explain: thrust F = k_η ω² and each motor's reaction torque Q = k_m ω² against its rotor's spin. At hover every rotor runs at √(mg/4k_η) and the clockwise and counterclockwise torques cancel. To yaw counterclockwise the clockwise pair speeds up and the other slows: the thrust stays, the torques no longer cancel. Roll and pitch use the thrust difference times the arm, yaw only k_m, and the yaw inertia is twice the roll inertia. On this tiny Crazyflie (43 mm arms) the two moments are alike; on the 0.5 kg frame of lesson 10 the arm is four times longer and k_m/k_η smaller, and the same speed change yaws it ten times more slowly than it rolls it.",
 ];
 
 /// "Tune the altitude loop".
