@@ -85,7 +85,7 @@ pub const MIXING_TEXT: [&str; 3] = [
 /// "Tune the altitude loop".
 pub const ALTITUDE_TEXT: [&str; 3] = [
     "Predict: paper 002's controller divides the thrust by cos φ cos θ so that the height obeys z̈ + k_d ż + k_p z = k_p z_ref exactly. With k_p = 4/s² and k_d = 2.8/s, how far will a 1 m step overshoot, and when will it peak?",
-    "Try: press Play and read the step at t = 1 s in the time history: the closed form says 4.6 % at 2.2 s after the step. Open the root locus: it sweeps k_p and shows the altitude pair moving on its circle of radius √k_p. Lower k_d until the overshoot doubles; make the motors slower (τ_m) and see where the closed form stops holding.",
+    "Try: press Play and read the step at t = 1 s in the time history: the closed form says 4.6 % at 2.2 s after the step. Open the root locus: it sweeps k_p, and the altitude pair (blue) climbs the vertical line σ = −k_d/2, its distance from the origin ω_n = √k_p. Lower k_d until the overshoot doubles; make the motors slower (τ_m) and see where the closed form stops holding.",
     "Explain: the two roots of s² + k_d s + k_p are −ζω_n ± iω_n√(1 − ζ²) with ω_n = √k_p and ζ = k_d/(2√k_p): the overshoot exp(−πζ/√(1 − ζ²)) depends on ζ alone, the peak time π/(ω_n√(1 − ζ²)) on both. The motor lag adds a third pole at −1/τ_m: while it is far to the left it hardly matters, as it comes closer it pulls the pair toward instability.",
 ];
 

@@ -129,6 +129,14 @@ fn mode_color(m: &Mode) -> egui::Color32 {
         egui::Color32::from_rgb(80, 150, 240)
     } else if has_word(&m.label, "lag") {
         egui::Color32::from_rgb(240, 150, 50)
+    } else if m.label.starts_with("height") {
+        egui::Color32::from_rgb(80, 150, 240)
+    } else if m.label.starts_with("roll") || m.label.starts_with("pitch") {
+        egui::Color32::from_rgb(240, 150, 50)
+    } else if m.label.starts_with("yaw") {
+        egui::Color32::from_rgb(110, 200, 120)
+    } else if m.label.starts_with("x position") || m.label.starts_with("y position") {
+        egui::Color32::from_rgb(200, 120, 220)
     } else {
         egui::Color32::from_gray(150)
     }

@@ -7,7 +7,6 @@ use super::params::{ControlMode, Point, QuadrotorParams};
 use crate::integrate::{System, SystemError};
 use crate::multibody::{
     BodyId, BodySpec, Data, JointParams, JointType, Model as Tree, ModelBuilder, WORLD,
-    forward_dynamics,
 };
 use crate::scenario::{Scenario, ScenarioError};
 use crate::spatial::{RigidInertia, Transform};
@@ -73,6 +72,9 @@ pub struct Quadrotor {
     pub(crate) g: f64,
     pub(crate) tree: Tree,
     pub(crate) data: Data,
+    /// The airframe's body in the tree (the engine's forward dynamics is the reference the
+    /// written-out Newton–Euler is tested against).
+    #[cfg_attr(not(test), allow(dead_code))]
     pub(crate) body: BodyId,
     pub(crate) rotors: Vec<RotorGeometry>,
     /// Rows of the mixer's (pseudo-)inverse: ω_i² = Σ_k mix[i][k] · [T, τx, τy, τz]_k.
@@ -84,6 +86,8 @@ pub struct Quadrotor {
     pub(crate) inputs: [f64; 4],
     /// Channel names and units, in `Model::sample` order.
     pub(crate) channels: (Vec<String>, Vec<&'static str>),
+    /// tan of the cascade's tilt limit.
+    pub(crate) max_tilt_tan: f64,
 }
 
 impl Quadrotor {
@@ -162,6 +166,7 @@ impl Quadrotor {
             path,
             inputs,
             channels: super::channels(n_rotors),
+            max_tilt_tan: p.control.cascade.max_tilt.tan(),
             p,
         })
     }
@@ -293,17 +298,21 @@ impl Quadrotor {
 
     /// Collective thrust T (N) and body torques τ (N·m) the controller asks for at (t, x), with
     /// the controller's state rates written into `dx` (state layout) and the reference.
-    fn control(&self, t: f64, x: &[f64], dx: &mut [f64]) -> (f64, Vector3<f64>, Point) {
+    fn control(
+        &self,
+        t: f64,
+        x: &[f64],
+        rm: &Matrix3<f64>,
+        dx: &mut [f64],
+    ) -> (f64, Vector3<f64>, Point) {
         let p = &self.p;
         let f = &p.frame;
         let c = &p.control.cascade;
         let m = f.mass;
         let g = self.g;
-        let r = Self::attitude(x);
-        let rot = r.to_rotation_matrix();
         let w = vec3(x, BODY_RATES);
         let pos = vec3(x, POSITION);
-        let vel = r * vec3(x, BODY_VELOCITY);
+        let vel = rm * vec3(x, BODY_VELOCITY);
         let j = Vector3::new(f.inertia_xx, f.inertia_yy, f.inertia_zz);
         let (sp, ff, guide_rate) = self.reference(t, x);
         if let Some(k) = self.layout.guide {
@@ -313,7 +322,7 @@ impl Quadrotor {
         match p.control.mode {
             ControlMode::Linearized => {
                 let l = &p.control.linearized;
-                let (roll, pitch, yaw) = r.euler_angles();
+                let (roll, pitch, yaw) = euler_angles(rm);
                 let e = target - pos;
                 let de = ff - vel;
                 let tilt = (roll.cos() * pitch.cos()).max(MIN_TILT_COSINE);
@@ -336,7 +345,7 @@ impl Quadrotor {
                 let manual = p.control.mode == ControlMode::Manual;
                 let (thrust, rd, yaw_rate_ref) = if manual {
                     let u = self.inputs;
-                    let (_, _, yaw) = r.euler_angles();
+                    let (_, _, yaw) = euler_angles(rm);
                     let rd = UnitQuaternion::from_euler_angles(u[1], u[2], yaw)
                         .to_rotation_matrix()
                         .into_inner();
@@ -366,12 +375,12 @@ impl Quadrotor {
                     let mut force = m * (a_ref + Vector3::new(0.0, 0.0, g));
                     force.z = force.z.max(0.1 * m * g);
                     let horizontal = force.xy().norm();
-                    let most = force.z * c.max_tilt.tan();
+                    let most = force.z * self.max_tilt_tan;
                     if horizontal > most {
                         force.x *= most / horizontal;
                         force.y *= most / horizontal;
                     }
-                    let b3 = rot * Vector3::z();
+                    let b3 = rm.column(2).into_owned();
                     let b3d = force.normalize();
                     let b1c = Vector3::new(sp.yaw.cos(), sp.yaw.sin(), 0.0);
                     let b2d = b3d.cross(&b1c).normalize();
@@ -380,7 +389,6 @@ impl Quadrotor {
                     (force.dot(&b3).max(0.0), rd, None)
                 };
                 // Attitude → rates: e_R = ½ vee(R_dᵀ R − Rᵀ R_d) (Lee et al. 2010).
-                let rm = rot.into_inner();
                 let er = rd.transpose() * rm - rm.transpose() * rd;
                 let e_r = 0.5 * Vector3::new(er[(2, 1)], er[(0, 2)], er[(1, 0)]);
                 let mut w_ref = Vector3::new(
@@ -430,23 +438,24 @@ impl Quadrotor {
         tangent: bool,
     ) -> Result<Loads, SystemError> {
         let n = self.rotors.len();
+        let r = Self::attitude(x);
+        let rm = r.to_rotation_matrix().into_inner();
         let mut dx = [0.0; MOTORS + 8 + 7];
         let dx = &mut dx[..self.layout.n];
-        let (thrust_cmd, torque_cmd, reference) = self.control(t, x, dx);
+        let (thrust_cmd, torque_cmd, reference) = self.control(t, x, &rm, dx);
         let mut cmd = [0.0; 8];
         self.mix(thrust_cmd, &torque_cmd, &mut cmd[..n]);
 
         let p = &self.p;
         let rp = &p.rotors;
-        let r = Self::attitude(x);
         let w_body = vec3(x, BODY_RATES);
         let v_body = vec3(x, BODY_VELOCITY);
         let wind = p.wind.at(t);
-        let v_air = v_body - r.inverse() * Vector3::from(wind);
-        self.data.clear_external();
-        let body = self.body;
+        let v_air = v_body - rm.transpose() * Vector3::from(wind);
+        // The wrench on the airframe about its centre of mass, body axes: force and moment.
+        let mut force = Vector3::zeros();
+        let mut moment = Vector3::zeros();
         let mut thrust_total = 0.0;
-        let mut yaw_torque = 0.0;
         for (i, rotor) in self.rotors.iter().enumerate() {
             let speed = x[MOTORS + i];
             let thrust = rp.thrust * speed * speed.abs();
@@ -454,31 +463,30 @@ impl Quadrotor {
             // Rotor drag: against the hub's in-plane air velocity, growing with the rotor speed.
             let v_hub = v_air + w_body.cross(&rotor.hub);
             let h = -rp.drag * speed.abs();
-            let force = Vector3::new(h * v_hub.x, h * v_hub.y, thrust);
-            self.data.add_body_force_at_point(body, rotor.hub, force);
+            let f = Vector3::new(h * v_hub.x, h * v_hub.y, thrust);
+            force += f;
+            moment += rotor.hub.cross(&f);
             // The motor's reaction to the rotor's drag torque turns the airframe against the spin.
-            yaw_torque -= rotor.spin * rp.torque * speed * speed.abs();
+            moment.z -= rotor.spin * rp.torque * speed * speed.abs();
             dx[MOTORS + i] = (cmd[i] - speed) / rp.time_constant;
         }
         let d = &p.drag;
-        let drag = Vector3::new(-d.x * v_air.x, -d.y * v_air.y, -d.z * v_air.z);
-        self.data
-            .add_body_force_at_point(body, Vector3::zeros(), drag);
-        let damping = Vector3::new(-d.roll * w_body.x, -d.pitch * w_body.y, -d.yaw * w_body.z);
-        let torque = damping + Vector3::new(0.0, 0.0, yaw_torque);
-        self.data.add_body_wrench(
-            body,
-            crate::spatial::ForceVec::new(torque, Vector3::zeros()),
-        );
+        force -= Vector3::new(d.x * v_air.x, d.y * v_air.y, d.z * v_air.z);
+        moment -= Vector3::new(d.roll * w_body.x, d.pitch * w_body.y, d.yaw * w_body.z);
         let ground_force = if p.ground.enabled {
-            self.ground(x, &r, &w_body, &v_body)
+            self.ground(x, &rm, &w_body, &v_body, &mut force, &mut moment)
         } else {
             0.0
         };
+        force += rm.transpose() * Vector3::new(0.0, 0.0, -self.g * p.frame.mass);
+        let accel = self.newton_euler(&w_body, &v_body, &force, &moment);
+        if !accel.iter().all(|a| a.is_finite()) {
+            return Err(SystemError(format!(
+                "non-finite airframe acceleration at t = {t} s (force {force:?} N, moment {moment:?} N·m)"
+            )));
+        }
 
         let (q, v) = x[..MOTORS].split_at(ATTITUDE + 4);
-        forward_dynamics(&self.tree, &mut self.data, q, v, &[0.0; 6])
-            .map_err(|e| SystemError(e.to_string()))?;
         // The tangent layout has 6 configuration components, the state layout 7.
         let (nq, off) = if tangent { (6, 1) } else { (7, 0) };
         if tangent {
@@ -486,7 +494,7 @@ impl Quadrotor {
         } else {
             self.tree.configuration_rate(q, v, &mut out[..7]);
         }
-        out[nq..nq + 6].copy_from_slice(&self.data.qdd);
+        out[nq..nq + 6].copy_from_slice(&accel);
         let n = self.layout.n;
         out[MOTORS - off..n - off].copy_from_slice(&dx[MOTORS..n]);
         let pos = [x[POSITION], x[POSITION + 1], x[POSITION + 2]];
@@ -499,31 +507,84 @@ impl Quadrotor {
         })
     }
 
-    /// Adds the ground's forces on the feet; returns the total normal force, N.
-    fn ground(
+    /// The free joint's accelerations [ω̇; v̇] (body axes) under the wrench (`force`, `moment`
+    /// about the centre of mass, body axes, gravity included): Newton–Euler for one body,
+    /// m (v̇ + ω × v) = F and J ω̇ + ω × J ω = τ, the rates of the engine's free-joint velocity
+    /// components. For one body this is what the engine's articulated-body recursion reduces to
+    /// (a test checks the two agree); written out, it costs a fraction of the recursion.
+    fn newton_euler(
+        &self,
+        w: &Vector3<f64>,
+        v: &Vector3<f64>,
+        force: &Vector3<f64>,
+        moment: &Vector3<f64>,
+    ) -> [f64; 6] {
+        let f = &self.p.frame;
+        let j = Vector3::new(f.inertia_xx, f.inertia_yy, f.inertia_zz);
+        let jw = j.component_mul(w);
+        let w_dot = (moment - w.cross(&jw)).component_div(&j);
+        let v_dot = force / f.mass - w.cross(v);
+        [w_dot.x, w_dot.y, w_dot.z, v_dot.x, v_dot.y, v_dot.z]
+    }
+
+    /// The engine's forward dynamics of the airframe under the same wrench, for the test that
+    /// [`Quadrotor::newton_euler`] is what the engine computes.
+    #[cfg(test)]
+    pub(crate) fn engine_accelerations(
         &mut self,
         x: &[f64],
-        r: &UnitQuaternion<f64>,
+        force_without_gravity: &Vector3<f64>,
+        moment: &Vector3<f64>,
+    ) -> ([f64; 6], [f64; 6]) {
+        let (q, v) = x[..MOTORS].split_at(ATTITUDE + 4);
+        self.data.clear_external();
+        self.data.add_body_wrench(
+            self.body,
+            crate::spatial::ForceVec::new(*moment, *force_without_gravity),
+        );
+        crate::multibody::forward_dynamics(&self.tree, &mut self.data, q, v, &[0.0; 6]).unwrap();
+        let mut engine = [0.0; 6];
+        engine.copy_from_slice(&self.data.qdd);
+        let rm = Self::attitude(x).to_rotation_matrix().into_inner();
+        let gravity = rm.transpose() * Vector3::new(0.0, 0.0, -self.g * self.p.frame.mass);
+        let mine = self.newton_euler(
+            &vec3(x, BODY_RATES),
+            &vec3(x, BODY_VELOCITY),
+            &(force_without_gravity + gravity),
+            moment,
+        );
+        (engine, mine)
+    }
+
+    /// Adds the ground's forces on the feet to the body wrench (`force`, `moment` about the
+    /// centre of mass, body axes); returns the total normal force, N.
+    fn ground(
+        &self,
+        x: &[f64],
+        rm: &Matrix3<f64>,
         w_body: &Vector3<f64>,
         v_body: &Vector3<f64>,
+        force: &mut Vector3<f64>,
+        moment: &mut Vector3<f64>,
     ) -> f64 {
         let gp = &self.p.ground;
         let leg = self.p.frame.leg;
         let pos = vec3(x, POSITION);
         let mut total = 0.0;
-        for k in 0..self.rotors.len() {
-            let foot = self.rotors[k].hub - Vector3::new(0.0, 0.0, leg);
-            let z = pos.z + (r * foot).z;
+        for rotor in &self.rotors {
+            let foot = rotor.hub - Vector3::new(0.0, 0.0, leg);
+            let z = pos.z + (rm * foot).z;
             if z >= 0.0 {
                 continue;
             }
-            let v = r * (v_body + w_body.cross(&foot));
+            let v = rm * (v_body + w_body.cross(&foot));
             let normal = (-gp.stiffness * z - gp.damping * v.z).max(0.0);
             let slip = (v.x * v.x + v.y * v.y + FRICTION_SLIP * FRICTION_SLIP).sqrt();
             let friction = gp.friction * normal / slip;
             let world = Vector3::new(-friction * v.x, -friction * v.y, normal);
-            self.data
-                .add_body_force_at_point(self.body, foot, r.inverse() * world);
+            let f = rm.transpose() * world;
+            *force += f;
+            *moment += foot.cross(&f);
             total += normal;
         }
         total
@@ -608,6 +669,14 @@ fn integral_term(
         dx[k + a] = if winding || ki[a] == 0.0 { 0.0 } else { e[a] };
     }
     term
+}
+
+/// Z-Y-X Euler angles (roll φ, pitch θ, yaw ψ) of the rotation body → world `r`, rad.
+pub fn euler_angles(r: &Matrix3<f64>) -> (f64, f64, f64) {
+    let roll = r[(2, 1)].atan2(r[(2, 2)]);
+    let pitch = -r[(2, 0)].clamp(-1.0, 1.0).asin();
+    let yaw = r[(1, 0)].atan2(r[(0, 0)]);
+    (roll, pitch, yaw)
 }
 
 /// The angle a wrapped into (−π, π], rad.

@@ -73,6 +73,34 @@ fn hover_is_an_equilibrium_at_the_hover_speed() {
 }
 
 #[test]
+fn newton_euler_is_the_engines_free_joint_dynamics() {
+    let mut s = hover();
+    let p = params_mut(&mut s);
+    p.frame.inertia_xx = 1.0e-5;
+    p.frame.inertia_yy = 2.0e-5;
+    p.frame.inertia_zz = 2.5e-5;
+    let mut m = Quadrotor::new(&s).unwrap();
+    let mut x = m.initial_state();
+    x[ATTITUDE..ATTITUDE + 4].copy_from_slice(&[0.8, 0.3, -0.4, 0.2]);
+    m.project(&mut x);
+    x[BODY_RATES..BODY_RATES + 3].copy_from_slice(&[3.0, -2.0, 5.0]);
+    x[BODY_VELOCITY..BODY_VELOCITY + 3].copy_from_slice(&[1.0, 0.5, -2.0]);
+    let (force, moment) = (
+        Vector3::new(0.1, -0.2, 0.4),
+        Vector3::new(2e-4, -1e-4, 3e-4),
+    );
+    let (engine, mine) = m.engine_accelerations(&x, &force, &moment);
+    for k in 0..6 {
+        assert!(
+            (engine[k] - mine[k]).abs() < 1e-9 * engine[k].abs().max(1.0),
+            "component {k}: engine {} vs {}",
+            engine[k],
+            mine[k]
+        );
+    }
+}
+
+#[test]
 fn the_mixer_inverse_follows_the_closed_form_for_four_six_and_eight_rotors() {
     for n in ROTOR_COUNTS {
         let mut s = hover();
