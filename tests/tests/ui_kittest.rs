@@ -2,7 +2,8 @@
 //! pause stops simulated time, play resumes it, step advances one time step, reset returns to
 //! t = 0, keyboard shortcuts work, the lesson and preset pickers switch, an out-of-range typed
 //! value is refused with a reason that names the parameter and its range, a blade-table change
-//! acts, a link reproduces the scenario, and a bad link falls back with a notice.
+//! acts, a link reproduces the scenario, a bad link falls back with a notice, a multirotor flies
+//! forward on the up arrow in manual flight, and typed waypoints become its mission.
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
@@ -331,3 +332,83 @@ fn notices_show_in_a_banner_until_dismissed() {
     h.run_steps(2);
     assert!(h.state().notices().is_empty());
 }
+
+/// The multirotor in manual flight from the keyboard: picking "manual sticks" in the controller
+/// picker, then holding the up arrow pitches the nose down and the vehicle flies forward (+x).
+#[test]
+fn a_quadrotor_flies_forward_on_the_up_arrow_in_manual_flight() {
+    let mut h = harness("#lesson=quad-mixing");
+    h.run_steps(2);
+    h.get_by_label("Controller").click();
+    h.run_steps(2);
+    h.get_by_label("manual sticks").click();
+    h.run_steps(2);
+    assert_eq!(
+        h.state().param("control.manual.thrust"),
+        Some(1.0),
+        "manual flight starts at hover thrust"
+    );
+    assert!(h.state().notices().is_empty(), "{:?}", h.state().notices());
+    let x0 = h.state().channel("x").unwrap();
+    // Hold the up arrow for a second of frames.
+    h.event(egui::Event::Key {
+        key: egui::Key::ArrowUp,
+        physical_key: None,
+        pressed: true,
+        repeat: false,
+        modifiers: egui::Modifiers::NONE,
+    });
+    h.run_steps(60);
+    let pitch = h.state().channel("pitch").unwrap();
+    assert!(pitch > 0.1, "nose down under the stick: pitch {pitch} rad");
+    h.event(egui::Event::Key {
+        key: egui::Key::ArrowUp,
+        physical_key: None,
+        pressed: false,
+        repeat: false,
+        modifiers: egui::Modifiers::NONE,
+    });
+    h.run_steps(30);
+    let x1 = h.state().channel("x").unwrap();
+    assert!(x1 > x0 + 0.01, "it flew forward: x {x0} → {x1} m");
+}
+
+/// Waypoints typed into the mission field become the scenario's mission; a bad one is refused
+/// with the point named.
+#[test]
+fn typed_waypoints_become_the_mission() {
+    let mut h = harness("#lesson=quad-mixing");
+    h.run_steps(2);
+    let (role, label) = (egui::accesskit::Role::TextInput, WAYPOINTS);
+    let mut type_in = |h: &mut Harness<'static, RotorLabApp>, text: &str| {
+        h.get_by_role_and_label(role, label).focus();
+        h.run_steps(1);
+        h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+        h.get_by_role_and_label(role, label).type_text(text);
+        h.run_steps(1);
+        h.get_by_label("Apply").click();
+        h.run_steps(2);
+    };
+    type_in(&mut h, "0, 0, 1; 1, 0, 1");
+    assert_eq!(
+        h.state().waypoints(),
+        vec![[0.0, 0.0, 1.0], [1.0, 0.0, 1.0]]
+    );
+    // The first waypoint is where the vehicle starts, so the guide heads for the second.
+    assert_eq!(
+        h.state().channel("next_waypoint"),
+        Some(2.0),
+        "the mission flies"
+    );
+    type_in(&mut h, "0, 0, 1; 1, zero, 1");
+    assert_eq!(
+        h.state().waypoints().len(),
+        2,
+        "the bad list is not applied"
+    );
+    let err = h.state().last_error().unwrap_or_default().to_owned();
+    assert!(err.contains("waypoint 2"), "{err}");
+}
+
+/// The label of the mission's waypoint field.
+const WAYPOINTS: &str = "Waypoints x, y, z (m), ';' between points:";

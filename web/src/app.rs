@@ -81,6 +81,10 @@ pub struct RotorLabApp {
     /// The twin-rotor rig's 3D scene (used when the scenario builds the TRMS).
     pub(crate) trms_scene: TwinRotorScene,
     pub(crate) quad_scene: crate::quadrotor::QuadrotorScene,
+    /// The multirotor's waypoint field while it is being edited.
+    pub(crate) waypoint_text: Option<String>,
+    /// Whether a click on the ground plane adds a waypoint.
+    pub(crate) waypoint_clicks: bool,
     pub(crate) camera: OrbitCamera,
     pub(crate) exaggeration: f64,
     /// On a narrow screen (a phone), whether the lesson panel is shown instead of the views.
@@ -161,6 +165,8 @@ impl RotorLabApp {
             scene: HelicopterScene::default(),
             trms_scene: TwinRotorScene::default(),
             quad_scene: Default::default(),
+            waypoint_text: None,
+            waypoint_clicks: false,
             camera: OrbitCamera::framing(5.0),
             exaggeration: 1.0,
             side_open: false,
@@ -338,6 +344,20 @@ impl RotorLabApp {
         self.session.scenario().get(key).ok()
     }
 
+    /// The latest sample of channel `name` of the running simulation, if it has one.
+    pub fn channel(&self, name: &str) -> Option<f64> {
+        let r = self.session.runner().ok()?;
+        r.channel_index(name).map(|i| r.sample()[i])
+    }
+
+    /// The multirotor's mission waypoints in the current scenario (empty without one).
+    pub fn waypoints(&self) -> Vec<[f64; 3]> {
+        self.session
+            .scenario()
+            .quadrotor()
+            .map_or_else(Vec::new, |q| q.mission.waypoints.clone())
+    }
+
     /// Notices shown to the user (bad links, refused changes and the like).
     pub fn notices(&self) -> &[String] {
         &self.notices
@@ -457,6 +477,43 @@ impl RotorLabApp {
         }
         if reset {
             self.restart();
+        }
+        self.manual_sticks(ctx, widget_focused);
+    }
+
+    /// Manual flight of a multirotor: the held keys move the sticks around the panel's values
+    /// (arrows roll and pitch, W/S throttle, A/D yaw), as live inputs of the running model.
+    fn manual_sticks(&mut self, ctx: &egui::Context, widget_focused: bool) {
+        use crate::quadrotor::flight::{Keys, sticks};
+        use rotorlab::models::Linearizable;
+        use rotorlab::models::quadrotor::ControlMode;
+        let Some(q) = self.session.scenario().quadrotor() else {
+            return;
+        };
+        if q.control.mode != ControlMode::Manual {
+            return;
+        }
+        let base = q.control.manual.clone();
+        let keys = if widget_focused {
+            Keys::default()
+        } else {
+            ctx.input(|i| Keys {
+                forward: i.key_down(egui::Key::ArrowUp),
+                back: i.key_down(egui::Key::ArrowDown),
+                left: i.key_down(egui::Key::ArrowLeft),
+                right: i.key_down(egui::Key::ArrowRight),
+                up: i.key_down(egui::Key::W),
+                down: i.key_down(egui::Key::S),
+                yaw_left: i.key_down(egui::Key::A),
+                yaw_right: i.key_down(egui::Key::D),
+            })
+        };
+        if let Some(r) = self.session.runner_mut() {
+            // The manual model's inputs are the sticks; they are always in range.
+            let _ = r
+                .simulation_mut()
+                .model_mut()
+                .set_inputs(&sticks(&base, keys));
         }
     }
 

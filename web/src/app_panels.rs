@@ -203,6 +203,12 @@ impl RotorLabApp {
             }
         });
         ui.separator();
+        if self.session.scenario().quadrotor().is_some() {
+            egui::CollapsingHeader::new("Controller and mission")
+                .default_open(true)
+                .show(ui, |ui| self.quad_controls(ui));
+            ui.separator();
+        }
         let key_params: Vec<_> = self
             .session
             .lesson
@@ -323,6 +329,103 @@ impl RotorLabApp {
             && key == spec.key
         {
             ui.colored_label(BAD, reason);
+        }
+    }
+
+    /// The multirotor's controller picker, its keyboard hint in manual flight, and the mission's
+    /// waypoints: typed, or added by clicking the ground in the 3D view.
+    fn quad_controls(&mut self, ui: &mut egui::Ui) {
+        use crate::quadrotor::flight::{CONTROLLERS, parse_waypoints, waypoints_text};
+        use rotorlab::models::quadrotor::ControlMode;
+        let Some(q) = self.session.scenario().quadrotor() else {
+            return;
+        };
+        let mode = q.control.mode;
+        let points = q.mission.waypoints.clone();
+        let mut pick = None;
+        ui.horizontal(|ui| {
+            let name = CONTROLLERS.iter().find(|c| c.0 == mode).map_or("", |c| c.2);
+            egui::ComboBox::from_label("Controller")
+                .selected_text(name)
+                .show_ui(ui, |ui| {
+                    for (m, value, label) in CONTROLLERS {
+                        if ui.selectable_label(m == mode, label).clicked() && m != mode {
+                            pick = Some(value);
+                        }
+                    }
+                });
+        });
+        if let Some(value) = pick {
+            self.set_param("control.mode", value);
+        }
+        if mode == ControlMode::Manual {
+            ui.label("Keyboard (click the 3D view first): arrows roll and pitch, W/S throttle, A/D yaw. The sliders set the sticks' rest.");
+            if !points.is_empty() {
+                ui.label("Manual flight ignores the mission.");
+            }
+        }
+        let caption = ui.label("Waypoints x, y, z (m), ';' between points:");
+        let mut text = self
+            .waypoint_text
+            .take()
+            .unwrap_or_else(|| waypoints_text(&points));
+        let edit = ui
+            .add(
+                egui::TextEdit::singleline(&mut text)
+                    .hint_text("none: the controller holds its target")
+                    .desired_width(f32::INFINITY),
+            )
+            .labelled_by(caption.id);
+        self.note_widget("waypoints", edit.rect);
+        let enter = edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+        let mut apply = enter;
+        ui.horizontal(|ui| {
+            apply |= ui.button("Apply").clicked();
+            if ui.button("Clear").clicked() {
+                text.clear();
+                apply = true;
+            }
+            let r = ui.checkbox(&mut self.waypoint_clicks, "click the ground to add");
+            self.note_widget("waypoint_clicks", r.rect);
+        });
+        if apply {
+            match parse_waypoints(&text) {
+                Ok(value) => {
+                    self.set_param("mission.waypoints", &value);
+                    self.waypoint_text = None;
+                }
+                Err(e) => {
+                    self.report(vec![e]);
+                    self.waypoint_text = Some(text);
+                }
+            }
+        } else if edit.has_focus() || text != waypoints_text(&points) {
+            self.waypoint_text = Some(text);
+        }
+    }
+
+    /// Adds a waypoint where a click in the 3D view meets the ground, at the height of the last
+    /// waypoint (or of the target).
+    fn waypoint_click(&mut self, rect: egui::Rect, at: egui::Pos2) {
+        use crate::quadrotor::flight::{ground_point, parse_waypoints, waypoints_text};
+        let Some(q) = self.session.scenario().quadrotor() else {
+            return;
+        };
+        let size = glam::Vec2::new(rect.width(), rect.height());
+        let local = glam::Vec2::new(at.x - rect.left(), at.y - rect.top());
+        let Some(g) = ground_point(&self.camera, size, local) else {
+            return;
+        };
+        let mut points = q.mission.waypoints.clone();
+        let height = points.last().map_or(q.control.target.z, |w| w[2]);
+        points.push([
+            (g.x as f64 * 100.0).round() / 100.0,
+            (g.y as f64 * 100.0).round() / 100.0,
+            height,
+        ]);
+        match parse_waypoints(&waypoints_text(&points)) {
+            Ok(value) => self.set_param("mission.waypoints", &value),
+            Err(e) => self.report(vec![e]),
         }
     }
 
@@ -503,6 +606,11 @@ impl RotorLabApp {
         if response.dragged_by(egui::PointerButton::Primary) {
             let d = response.drag_delta();
             self.camera.drag(d.x, d.y);
+        }
+        if self.waypoint_clicks && response.clicked() {
+            if let Some(at) = response.interact_pointer_pos() {
+                self.waypoint_click(rect, at);
+            }
         }
         if response.dragged_by(egui::PointerButton::Secondary) {
             let d = response.drag_delta();

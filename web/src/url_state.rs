@@ -158,6 +158,24 @@ mod tests {
     }
 
     #[test]
+    fn a_mission_round_trips_through_the_link() {
+        let s = UrlState {
+            lesson: Lesson::of(&crate::quadrotor::lessons::MISSION),
+            preset: "quad-figure8".into(),
+            overrides: vec![(
+                "mission.waypoints".into(),
+                "[[0.0, 0.0, 1.0], [2.5, -1.0, 1.5]]".into(),
+            )],
+            speed: DEFAULT_SPEED,
+            debug_panic: false,
+        };
+        let (back, problems) =
+            UrlState::parse(&format!("#{}", s.to_fragment()), |p| p == "quad-figure8");
+        assert!(problems.is_empty(), "{problems:?}");
+        assert_eq!(back, s);
+    }
+
+    #[test]
     fn defaults_follow_the_lesson() {
         let (s, problems) = parse("lesson=ground-resonance");
         assert!(problems.is_empty());

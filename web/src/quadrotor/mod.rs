@@ -2,6 +2,7 @@
 //! and its three lessons (listed in [`crate::lesson`]'s packs, so the picker, the link and the
 //! tests treat them like any other).
 
+pub mod flight;
 pub mod lessons;
 pub mod panel;
 pub mod scene;
