@@ -380,7 +380,7 @@ fn typed_waypoints_become_the_mission() {
     let mut h = harness("#lesson=quad-mixing");
     h.run_steps(2);
     let (role, label) = (egui::accesskit::Role::TextInput, WAYPOINTS);
-    let mut type_in = |h: &mut Harness<'static, RotorLabApp>, text: &str| {
+    let type_in = |h: &mut Harness<'static, RotorLabApp>, text: &str| {
         h.get_by_role_and_label(role, label).focus();
         h.run_steps(1);
         h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);

@@ -607,10 +607,11 @@ impl RotorLabApp {
             let d = response.drag_delta();
             self.camera.drag(d.x, d.y);
         }
-        if self.waypoint_clicks && response.clicked() {
-            if let Some(at) = response.interact_pointer_pos() {
-                self.waypoint_click(rect, at);
-            }
+        if self.waypoint_clicks
+            && response.clicked()
+            && let Some(at) = response.interact_pointer_pos()
+        {
+            self.waypoint_click(rect, at);
         }
         if response.dragged_by(egui::PointerButton::Secondary) {
             let d = response.drag_delta();
