@@ -35,7 +35,8 @@ fn presets_lists_every_preset() {
             "quad-hover",
             "quad-altitude",
             "quad-square",
-            "quad-figure8"
+            "quad-figure8",
+            "hexa-hover"
         ]
     );
 }

@@ -31,6 +31,7 @@ const PRESETS: &[(&str, &str)] = &[
         "quad-figure8",
         include_str!("../../presets/quad-figure8.toml"),
     ),
+    ("hexa-hover", include_str!("../../presets/hexa-hover.toml")),
 ];
 
 /// Names of the built-in presets, the default first.

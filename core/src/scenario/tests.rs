@@ -24,7 +24,8 @@ fn every_preset_parses_and_validates() {
             "quad-hover",
             "quad-altitude",
             "quad-square",
-            "quad-figure8"
+            "quad-figure8",
+            "hexa-hover"
         ]
     );
     for name in names {

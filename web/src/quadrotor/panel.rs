@@ -95,6 +95,8 @@ pub const PARAMS: &[ParamSpec] = &[
     p("wind.gust_y", -8.0, 8.0, false, Group::Wind),
     p("wind.gust_start", 0.0, 30.0, false, Group::Wind),
     p("wind.gust_duration", 0.2, 10.0, false, Group::Wind),
+    p("wind.turbulence", 0.0, 3.0, false, Group::Wind),
+    p("wind.turbulence_time", 0.1, 10.0, true, Group::Wind),
     p("mission.speed", 0.2, 4.0, false, Group::Mission),
     p("mission.radius", 0.05, 1.0, false, Group::Mission),
 ];

@@ -21,6 +21,8 @@
 //! - the ground z = 0 under each foot (below each hub by `frame.leg`): a spring–damper
 //!   N = max(0, −k z − c ż), which never pulls, and friction −μ N v_t / √(|v_t|² + ε²), a Coulomb
 //!   law regularized below ε = 1 cm/s;
+//! - the wind w(t): steady, a 1-cosine gust and Dryden-type turbulence ([`turbulence`]: three
+//!   Gauss–Markov states driven by seeded noise);
 //! - motors: ω̇_k = (ω_cmd,k − ω_k)/τ_m, with ω_cmd held to [ω_min, ω_max].
 //!
 //! Hover: every rotor at ω_h = √(m g / (n k_η)); the yaw torques cancel since half the rotors
@@ -46,7 +48,7 @@
 //! # State, inputs, channels
 //! x = [position (3, world), quaternion (4), body rates p, q, r, body velocity u, v, w, rotor
 //! speeds (n), then the velocity integrals (3, cascade), the rate integrals (3, cascade and
-//! manual) and the mission's guide point (1)]. The tangent space replaces the quaternion by a
+//! manual), the mission's guide point (1) and the turbulence velocities (3, world axes)]. The tangent space replaces the quaternion by a
 //! rotation vector (3) and the position by its body-axes increment. Inputs: the target
 //! x, y, z (m) and heading (rad) in the position modes; throttle, roll, pitch and yaw-rate sticks
 //! in manual flight. Channels: see [`channels`].
@@ -54,6 +56,7 @@
 pub mod mission;
 mod params;
 mod system;
+pub mod turbulence;
 
 pub use params::{
     Cascade, Control, ControlMode, Drag, Frame, Ground, Initial, Linearized, MAX_WAYPOINTS, Manual,
@@ -200,7 +203,7 @@ impl Model for Quadrotor {
         &self.channels.1
     }
     fn sample(&mut self, t: f64, x: &[f64], out: &mut [f64]) -> Result<(), SystemError> {
-        let mut dx = [0.0; MOTORS + 8 + 7];
+        let mut dx = [0.0; system::MAX_STATE];
         let loads = self.evaluate(t, x, &mut dx[..self.layout.n], false)?;
         let r = Quadrotor::attitude(x);
         let (roll, pitch, yaw) = r.euler_angles();
@@ -307,6 +310,10 @@ impl Model for Quadrotor {
         }
         if let Some(j) = self.layout.guide {
             frozen.push(j - 1);
+        }
+        // Turbulence is driven by noise: there is no equilibrium of it to find.
+        if let Some(k) = self.layout.turbulence {
+            frozen.extend([k - 1, k, k + 1]);
         }
         let c = &self.params().control.cascade;
         if let Some(k) = self.layout.velocity_integral {

@@ -178,6 +178,12 @@ pub struct Wind {
     pub gust_start: f64,
     /// Length of the gust T, s.
     pub gust_duration: f64,
+    /// Turbulence intensity σ on each world axis, m/s (0: none); see [`super::turbulence`].
+    pub turbulence: f64,
+    /// Turbulence correlation time τ (Dryden's L/V), s.
+    pub turbulence_time: f64,
+    /// Seed of the turbulence's noise (the same seed gives the same gusts).
+    pub seed: u64,
 }
 
 impl Default for Wind {
@@ -191,12 +197,15 @@ impl Default for Wind {
             gust_z: 0.0,
             gust_start: 5.0,
             gust_duration: 2.0,
+            turbulence: 0.0,
+            turbulence_time: 1.0,
+            seed: 1,
         }
     }
 }
 
 impl Wind {
-    /// Wind velocity at time t, world axes, m/s.
+    /// Steady wind and gust at time t, world axes, m/s (the turbulence, a state, comes on top).
     pub fn at(&self, t: f64) -> [f64; 3] {
         let mut w = [self.x, self.y, self.z];
         let tau = t - self.gust_start;
@@ -753,6 +762,30 @@ pub const PARAMS: &[ParamInfo] = &[
         (0.0, 1e6, true),
         AIR,
         "How long the gust lasts.",
+    ),
+    p(
+        "wind.turbulence",
+        "Turbulence σ",
+        "m/s",
+        (0.0, 20.0, false),
+        AIR,
+        "Intensity of the random turbulence on each axis (0: none).",
+    ),
+    p(
+        "wind.turbulence_time",
+        "Turbulence time τ",
+        "s",
+        (0.01, 1e3, false),
+        AIR,
+        "Correlation time of the turbulence (Dryden's L/V).",
+    ),
+    p(
+        "wind.seed",
+        "Turbulence seed",
+        "–",
+        (0.0, 4294967295.0, false),
+        AIR,
+        "Seed of the turbulence: the same seed gives the same gusts.",
     ),
     p(
         "initial.x",

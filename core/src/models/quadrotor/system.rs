@@ -23,6 +23,9 @@ pub const BODY_VELOCITY: usize = 10;
 /// Index of the first motor speed (rad/s).
 pub const MOTORS: usize = 13;
 
+/// The longest state: the plant, 8 rotors, both integrals, the guide point and the turbulence.
+pub(crate) const MAX_STATE: usize = MOTORS + 8 + 3 + 3 + 1 + 3;
+
 /// A foot's friction velocity scale: below it a sliding foot's friction falls off, m/s.
 const FRICTION_SLIP: f64 = 0.01;
 /// The feedback-linearized thrust divides by cos φ cos θ; this floor keeps it finite, –.
@@ -61,6 +64,8 @@ pub(crate) struct Layout {
     pub(crate) rate_integral: Option<usize>,
     /// The mission's guide point (arc length, m), on a mission.
     pub(crate) guide: Option<usize>,
+    /// The turbulence velocities (3, world axes, m/s), when there is turbulence.
+    pub(crate) turbulence: Option<usize>,
     /// State length.
     pub(crate) n: usize,
 }
@@ -142,6 +147,7 @@ impl Quadrotor {
         let on_mission = position_mode && !p.mission.waypoints.is_empty();
         let guide = on_mission.then(|| take(1)).flatten();
         let path = on_mission.then(|| Path::new(start, &p.mission.waypoints));
+        let turbulence = (p.wind.turbulence > 0.0).then(|| take(3)).flatten();
         let inputs = if position_mode {
             let t = p.control.target;
             [t.x, t.y, t.z, t.yaw]
@@ -161,6 +167,7 @@ impl Quadrotor {
                 velocity_integral: layout_states.0,
                 rate_integral: layout_states.1,
                 guide,
+                turbulence,
                 n,
             },
             path,
@@ -440,7 +447,7 @@ impl Quadrotor {
         let n = self.rotors.len();
         let r = Self::attitude(x);
         let rm = r.to_rotation_matrix().into_inner();
-        let mut dx = [0.0; MOTORS + 8 + 7];
+        let mut dx = [0.0; MAX_STATE];
         let dx = &mut dx[..self.layout.n];
         let (thrust_cmd, torque_cmd, reference) = self.control(t, x, &rm, dx);
         let mut cmd = [0.0; 8];
@@ -450,7 +457,21 @@ impl Quadrotor {
         let rp = &p.rotors;
         let w_body = vec3(x, BODY_RATES);
         let v_body = vec3(x, BODY_VELOCITY);
-        let wind = p.wind.at(t);
+        let mut wind = p.wind.at(t);
+        if let Some(k) = self.layout.turbulence {
+            let w = &p.wind;
+            for axis in 0..3 {
+                wind[axis] += x[k + axis];
+                dx[k + axis] = super::turbulence::rate(
+                    x[k + axis],
+                    w.turbulence,
+                    w.turbulence_time,
+                    w.seed,
+                    t,
+                    axis as u64,
+                );
+            }
+        }
         let v_air = v_body - rm.transpose() * Vector3::from(wind);
         // The wrench on the airframe about its centre of mass, body axes: force and moment.
         let mut force = Vector3::zeros();
@@ -787,6 +808,9 @@ fn controller_state_name(l: &Layout, i: usize) -> Option<String> {
     }
     if let Some(k) = l.rate_integral.filter(|&k| (k..k + 3).contains(&i)) {
         return Some(format!("rate_integral_{}", ["roll", "pitch", "yaw"][i - k]));
+    }
+    if let Some(k) = l.turbulence.filter(|&k| (k..k + 3).contains(&i)) {
+        return Some(format!("turbulence_{}", axis[i - k]));
     }
     (l.guide == Some(i)).then(|| "mission_guide".to_string())
 }

@@ -404,11 +404,57 @@ fn every_table_key_is_checked_against_its_range() {
         let outside = p.max * 1.01 + 1.0;
         let text = if p.key == "rotors.count" {
             "9".to_string()
+        } else if p.key == "wind.seed" {
+            "4294967296".to_string()
         } else {
             outside.to_string()
         };
         s.set(p.key, &text).unwrap();
         let e = s.validate().unwrap_err().to_string();
         assert!(e.contains(p.key), "{}: {e}", p.key);
+    }
+}
+
+#[test]
+fn turbulence_is_the_same_for_the_same_seed_and_rides_on_the_steady_wind() {
+    let mut s = Scenario::preset("quad-square").unwrap();
+    s.run.duration = 3.0;
+    let p = params_mut(&mut s);
+    p.wind.x = 2.0;
+    p.wind.turbulence = 1.0;
+    p.wind.turbulence_time = 0.5;
+    let (_, a) = history(&s, "wind_x");
+    let (_, b) = history(&s, "wind_x");
+    assert_eq!(a, b, "the same seed gives the same run");
+    params_mut(&mut s).wind.seed = 2;
+    let (_, c) = history(&s, "wind_x");
+    assert_ne!(a, c, "another seed, other gusts");
+    // Starts calm (the turbulence states start at 0), then wanders about the steady 2 m/s.
+    assert_eq!(a[0], 2.0);
+    let spread = a.iter().fold(0.0_f64, |m, w| m.max((w - 2.0).abs()));
+    assert!(
+        spread > 0.1 && spread < 6.0,
+        "turbulence of σ = 1 m/s: spread {spread}"
+    );
+    // Without turbulence the wind channel is the steady wind alone.
+    params_mut(&mut s).wind.turbulence = 0.0;
+    let (_, d) = history(&s, "wind_x");
+    assert!(d.iter().all(|&w| w == 2.0));
+}
+
+#[test]
+fn the_hexarotor_hovers_and_turns_with_its_clockwise_rotors() {
+    let s = Scenario::preset("hexa-hover").unwrap();
+    let (m, x) = run(&s, 2.05);
+    assert_eq!(m.rotors().len(), 6);
+    let w_h = m.hover_speed();
+    let expected = (0.75 * 9.81 / (6.0 * 5.57e-6_f64)).sqrt();
+    assert!((w_h - expected).abs() < 1e-9 * expected);
+    // The three clockwise rotors (1, 3, 5) share the yaw: they speed up, the others slow down.
+    for (k, r) in m.rotors().iter().enumerate() {
+        let dw = x[MOTORS + k] - w_h;
+        if r.spin < 0.0 {
+            assert!(dw > 0.0, "rotor {} (clockwise) {dw}", k + 1);
+        }
     }
 }
