@@ -3,6 +3,7 @@
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
+mod npy;
 #[macro_use]
 mod output;
 mod commands;

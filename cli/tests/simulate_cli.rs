@@ -340,3 +340,92 @@ fn csv_values_read_back_bit_for_bit() {
     }
     assert_eq!(text.lines().count(), 52);
 }
+
+/// Reads an .npy file written by `--format npy`: its field names, its row count and its values.
+fn read_npy(bytes: &[u8]) -> (Vec<String>, usize, Vec<f64>) {
+    assert_eq!(&bytes[..8], b"\x93NUMPY\x01\x00");
+    let len = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
+    assert_eq!((10 + len) % 64, 0, "data aligned to 64 bytes");
+    let header = std::str::from_utf8(&bytes[10..10 + len]).unwrap();
+    let names: Vec<String> = header
+        .split("('")
+        .skip(1)
+        .map(|f| f.split('\'').next().unwrap().to_string())
+        .collect();
+    assert!(header.contains("'fortran_order': False"), "{header}");
+    let shape = header.split("'shape': (").nth(1).unwrap();
+    let rows: usize = shape.split(',').next().unwrap().trim().parse().unwrap();
+    let values: Vec<f64> = bytes[10 + len..]
+        .chunks_exact(8)
+        .map(|c| f64::from_le_bytes(c.try_into().unwrap()))
+        .collect();
+    (names, rows, values)
+}
+
+/// `--format npy` writes the same run as the CSV, value for value, as a NumPy structured array;
+/// a run that stops early leaves a file whose header counts the rows it holds.
+#[test]
+fn npy_output_holds_the_csv_values_exactly() {
+    let dir = std::env::temp_dir().join(format!("rotorlab-npy-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (csv, npy) = (dir.join("run.csv"), dir.join("run.npy"));
+    let base = [
+        "simulate",
+        "quad-hover",
+        "--duration",
+        "0.5",
+        "--every",
+        "10",
+    ];
+    let o = rotorlab(&[&base[..], &["--out", csv.to_str().unwrap()]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = rotorlab(
+        &[
+            &base[..],
+            &["--format", "npy", "--out", npy.to_str().unwrap()],
+        ]
+        .concat(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+    let csv_values: Vec<f64> = lines
+        .flat_map(|l| {
+            l.split(',')
+                .map(|c| c.parse::<f64>().unwrap())
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    let (names, rows, values) = read_npy(&std::fs::read(&npy).unwrap());
+    assert_eq!(names, header);
+    assert_eq!(rows, 51);
+    assert_eq!(values.len(), rows * names.len());
+    assert_eq!(values, csv_values, "shortest round-trip decimals are exact");
+
+    // Without --out there is nowhere to put binary output.
+    let o = rotorlab(&[&base[..], &["--format", "npy"]].concat());
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("--out"), "{}", stderr(&o));
+
+    // A run that blows up: the header's count matches the rows written.
+    let o = rotorlab(&[
+        "simulate",
+        "balanced",
+        "--set",
+        "rotor.flap.stiffness=1e8",
+        "--dt",
+        "0.1",
+        "--duration",
+        "5",
+        "--format",
+        "npy",
+        "--out",
+        npy.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let (names, rows, values) = read_npy(&std::fs::read(&npy).unwrap());
+    assert!(rows < 51, "stopped early: {rows} rows");
+    assert_eq!(values.len(), rows * names.len());
+    assert!(values.iter().all(|v| v.is_finite()));
+}

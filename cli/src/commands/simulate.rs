@@ -63,9 +63,13 @@ pub struct SimulateArgs {
     /// Integrator (overrides run.integrator).
     #[arg(long, value_enum)]
     pub integrator: Option<IntegratorArg>,
-    /// Write the CSV here (default: standard output).
+    /// Write the run here (default: standard output).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Output format: `csv` (one row per sample, a header of channel names) or `npy` (NumPy's
+    /// binary format, one float64 field per channel: `numpy.load(FILE)["pitch"]`; needs --out).
+    #[arg(long, value_enum, default_value_t = Format::Csv)]
+    pub format: Format,
     /// Write every N-th step only (>= 1).
     #[arg(long, default_value_t = 1)]
     pub every: usize,
@@ -78,6 +82,15 @@ pub struct SimulateArgs {
     /// Spectrogram window length, samples.
     #[arg(long, default_value_t = 1024)]
     pub window_length: usize,
+}
+
+/// The output formats of `rotorlab simulate`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// Comma-separated text, shortest round-trip decimals.
+    Csv,
+    /// NumPy's .npy: a structured array, a little-endian float64 field per channel.
+    Npy,
 }
 
 /// Applies `--set`, `--duration`, `--dt` and `--integrator`, then validates.
@@ -141,25 +154,46 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     if let Some(png) = &args.png {
         check_writable_dir(png, "--png")?;
     }
+    let npy = args.format == Format::Npy;
+    if npy && args.out.is_none() {
+        return Err("--format npy writes a binary file: give it one with --out FILE.npy".into());
+    }
+    let rows = output_rows(&scenario, args.every);
+    let npy_header = if npy {
+        Some(crate::npy::header(&names, rows)?)
+    } else {
+        None
+    };
     let sink: Box<dyn Write> = match &args.out {
         Some(p) => Box::new(BufWriter::new(
             File::create(p).map_err(|e| format!("{}: {e}", p.display()))?,
         )),
         None => Box::new(BufWriter::new(std::io::stdout())),
     };
-    // The header through the csv crate (it quotes a name that needs it); the rows, finite
+    // CSV: the header through the csv crate (it quotes a name that needs it); the rows, finite
     // numbers only, are written directly: shortest round-trip decimals (ryu) into one reused
-    // line, so that writing costs no allocation per value or per row.
-    let mut header = csv::Writer::from_writer(sink);
-    header.write_record(&names).map_err(csv_error)?;
-    let mut csv = header.into_inner().map_err(|e| io_error(e.into_error()))?;
-    let rows = output_rows(&scenario, args.every);
-    // About 19 characters a value (shortest round-trip decimals and a comma).
-    let estimate_mb = rows as f64 * names.len() as f64 * 19.0 / 1e6;
+    // line, so that writing costs no allocation per value or per row. NPY: the header, then
+    // each row's raw float64 bytes.
+    let mut csv = match &npy_header {
+        Some(h) => {
+            let mut sink = sink;
+            sink.write_all(h).map_err(io_error)?;
+            sink
+        }
+        None => {
+            let mut header = csv::Writer::from_writer(sink);
+            header.write_record(&names).map_err(csv_error)?;
+            header.into_inner().map_err(|e| io_error(e.into_error()))?
+        }
+    };
+    // About 19 characters a value (shortest round-trip decimals and a comma), or 8 bytes.
+    let per_value = if npy { 8.0 } else { 19.0 };
+    let estimate_mb = rows as f64 * names.len() as f64 * per_value / 1e6;
     if estimate_mb > 100.0 {
         eprintln!(
-            "writing {rows} rows × {} channels, about {estimate_mb:.0} MB of CSV",
-            names.len()
+            "writing {rows} rows × {} channels, about {estimate_mb:.0} MB of {}",
+            names.len(),
+            if npy { "NPY" } else { "CSV" }
         );
     }
 
@@ -176,6 +210,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     let mut float = ryu::Buffer::new();
     let mut collected: Vec<f64> = Vec::new();
     let mut speeds: Vec<f64> = Vec::new();
+    let mut written: u64 = 0;
     let mut write_row = |sim: &mut Simulation, csv: &mut Box<dyn Write>| -> Result<(), RowError> {
         // A row is written whole and finite, or not at all.
         let time = sim.time();
@@ -192,15 +227,20 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
             )));
         }
         line.clear();
-        for (i, v) in buf.iter().enumerate() {
-            if i > 0 {
-                line.push(b',');
+        if npy {
+            crate::npy::row(&buf, &mut line);
+        } else {
+            for (i, v) in buf.iter().enumerate() {
+                if i > 0 {
+                    line.push(b',');
+                }
+                line.extend_from_slice(float.format_finite(*v).as_bytes());
             }
-            line.extend_from_slice(float.format_finite(*v).as_bytes());
+            line.push(b'\n');
         }
-        line.push(b'\n');
         csv.write_all(&line)
             .map_err(|e| RowError::Output(io_error(e)))?;
+        written += 1;
         if let Some(i) = spectrogram_index {
             collected.push(buf[i]);
             speeds.push(buf[1]);
@@ -242,6 +282,14 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     bar.finish_and_clear();
     csv.flush().map_err(io_error)?;
     drop(csv);
+    if let (true, Some(path)) = (npy && written != rows, &args.out) {
+        // The run stopped early: the header's row count says how many rows it holds.
+        let mut file = File::options()
+            .write(true)
+            .open(path)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        crate::npy::fix_count(&mut file, &names, rows, written)?;
+    }
     if let Some(message) = failure {
         return Err(message);
     }
