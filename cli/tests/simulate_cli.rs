@@ -346,18 +346,22 @@ fn read_npy(bytes: &[u8]) -> (Vec<String>, usize, Vec<f64>) {
     assert_eq!(&bytes[..8], b"\x93NUMPY\x01\x00");
     let len = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
     assert_eq!((10 + len) % 64, 0, "data aligned to 64 bytes");
-    let header = std::str::from_utf8(&bytes[10..10 + len]).unwrap();
+    let header = std::str::from_utf8(&bytes[10..10 + len]).expect("an ASCII header");
     let names: Vec<String> = header
         .split("('")
         .skip(1)
-        .map(|f| f.split('\'').next().unwrap().to_string())
+        .filter_map(|f| f.split('\'').next().map(str::to_string))
         .collect();
     assert!(header.contains("'fortran_order': False"), "{header}");
-    let shape = header.split("'shape': (").nth(1).unwrap();
-    let rows: usize = shape.split(',').next().unwrap().trim().parse().unwrap();
+    let shape = header.split("'shape': (").nth(1).expect("a shape");
+    let rows: usize = shape
+        .split(',')
+        .next()
+        .and_then(|n| n.trim().parse().ok())
+        .expect("a row count");
     let values: Vec<f64> = bytes[10 + len..]
         .chunks_exact(8)
-        .map(|c| f64::from_le_bytes(c.try_into().unwrap()))
+        .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))
         .collect();
     (names, rows, values)
 }
