@@ -84,6 +84,17 @@ pub struct Capabilities {
     pub setpoints: bool,
 }
 
+impl Capabilities {
+    /// A model with set-points and no bladed rotor (the twin-rotor system, the multirotor): no
+    /// speed studies, no Floquet, step responses.
+    pub const CONTROL_RIG: Capabilities = Capabilities {
+        rotor_speed_key: None,
+        blade_count: 0,
+        periodic: false,
+        setpoints: true,
+    };
+}
+
 /// A set-point the model follows (a closed loop), for step responses: the channel that
 /// responds and the channel of its reference.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -4,7 +4,7 @@
 //! of the last seconds, the mission's path and waypoints, and the point the controller flies to.
 
 use crate::render::{Instance, Shape};
-use glam::{DQuat, DVec3, Mat4, Vec3};
+use glam::{DQuat, DVec3, Vec3};
 use rotorlab::models::quadrotor::{ATTITUDE, MOTORS, POSITION, Quadrotor};
 use std::collections::VecDeque;
 use std::f64::consts::TAU;
@@ -37,29 +37,11 @@ pub struct QuadrotorScene {
 }
 
 fn instance(shape: Shape, rot: DQuat, center: DVec3, size: DVec3, color: [f32; 3]) -> Instance {
-    Instance {
-        shape,
-        model: Mat4::from_scale_rotation_translation(
-            size.as_vec3(),
-            rot.as_quat(),
-            center.as_vec3(),
-        ),
-        color,
-    }
+    Instance::placed(shape, rot, center, size, color)
 }
 
-/// A rod (unit cylinder) from `a` to `b`, m.
 fn rod(a: DVec3, b: DVec3, radius: f64, color: [f32; 3]) -> Instance {
-    let d = b - a;
-    let len = d.length().max(1e-9);
-    let rot = DQuat::from_rotation_arc(DVec3::Z, d / len);
-    instance(
-        Shape::Cylinder,
-        rot,
-        0.5 * (a + b),
-        DVec3::new(2.0 * radius, 2.0 * radius, len),
-        color,
-    )
+    Instance::rod(a, b, radius, color)
 }
 
 /// The attitude body → world at state x.

@@ -24,6 +24,41 @@ pub struct Instance {
     pub color: [f32; 3],
 }
 
+impl Instance {
+    /// A unit `shape` scaled to `size` (m), turned by `rot` and centred at `center` (m, world).
+    pub fn placed(
+        shape: Shape,
+        rot: glam::DQuat,
+        center: glam::DVec3,
+        size: glam::DVec3,
+        color: [f32; 3],
+    ) -> Self {
+        Instance {
+            shape,
+            model: Mat4::from_scale_rotation_translation(
+                size.as_vec3(),
+                rot.as_quat(),
+                center.as_vec3(),
+            ),
+            color,
+        }
+    }
+
+    /// A rod (the unit cylinder) of `radius` from `a` to `b`, m.
+    pub fn rod(a: glam::DVec3, b: glam::DVec3, radius: f64, color: [f32; 3]) -> Self {
+        let d = b - a;
+        let len = d.length().max(1e-9);
+        let rot = glam::DQuat::from_rotation_arc(glam::DVec3::Z, d / len);
+        Self::placed(
+            Shape::Cylinder,
+            rot,
+            0.5 * (a + b),
+            glam::DVec3::new(2.0 * radius, 2.0 * radius, len),
+            color,
+        )
+    }
+}
+
 /// GPU layout of an instance: four model-matrix columns and a colour.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]

@@ -4,7 +4,7 @@
 //! set-point.
 
 use crate::render::{Instance, Shape};
-use glam::{DQuat, DVec3, Mat4};
+use glam::{DQuat, DVec3};
 use rotorlab::models::twin_rotor::{MAIN_SPEED, PITCH, TAIL_SPEED, TwinRotor, YAW};
 use std::f64::consts::TAU;
 
@@ -40,29 +40,11 @@ fn attitude(pitch: f64, yaw: f64) -> DQuat {
 }
 
 fn instance(shape: Shape, rot: DQuat, center: DVec3, size: DVec3, color: [f32; 3]) -> Instance {
-    Instance {
-        shape,
-        model: Mat4::from_scale_rotation_translation(
-            size.as_vec3(),
-            rot.as_quat(),
-            center.as_vec3(),
-        ),
-        color,
-    }
+    Instance::placed(shape, rot, center, size, color)
 }
 
-/// A rod (unit cylinder) from `a` to `b`, m.
 fn rod(a: DVec3, b: DVec3, radius: f64, color: [f32; 3]) -> Instance {
-    let d = b - a;
-    let len = d.length().max(1e-9);
-    let rot = DQuat::from_rotation_arc(DVec3::Z, d / len);
-    instance(
-        Shape::Cylinder,
-        rot,
-        0.5 * (a + b),
-        DVec3::new(2.0 * radius, 2.0 * radius, len),
-        color,
-    )
+    Instance::rod(a, b, radius, color)
 }
 
 /// A ring of `n` small boxes of radius `r` about `axis` through `center` (a shield).

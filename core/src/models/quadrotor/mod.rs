@@ -245,12 +245,7 @@ impl Model for Quadrotor {
         Ok(())
     }
     fn capabilities(&self) -> Capabilities {
-        Capabilities {
-            rotor_speed_key: None,
-            blade_count: 0,
-            periodic: false,
-            setpoints: true,
-        }
+        Capabilities::CONTROL_RIG
     }
     fn main_rotor_speed(&self, x: &[f64]) -> f64 {
         x[MOTORS]

@@ -376,8 +376,7 @@ impl Quadrotor {
                         .expect("the cascade has its integrals");
                     let kp = Vector3::new(c.velocity_kp, c.velocity_kp, c.climb_kp);
                     let ki = Vector3::new(c.velocity_ki, c.velocity_ki, c.climb_ki);
-                    let a_i = integral_term(x, dx, k, &ki, &ev, c.velocity_integral_limit);
-                    let a_ref = kp.component_mul(&ev) + a_i;
+                    let a_ref = pi(x, dx, k, (&kp, &ki), &ev, c.velocity_integral_limit);
                     // Acceleration → thrust vector, its tilt limited.
                     let mut force = m * (a_ref + Vector3::new(0.0, 0.0, g));
                     force.z = force.z.max(0.1 * m * g);
@@ -414,8 +413,7 @@ impl Quadrotor {
                     .expect("the cascade has its integrals");
                 let kp = Vector3::new(c.rate_kp, c.rate_kp, c.yaw_rate_kp);
                 let ki = Vector3::new(c.rate_ki, c.rate_ki, c.yaw_rate_ki);
-                let alpha_i = integral_term(x, dx, k, &ki, &ew, c.rate_integral_limit);
-                let alpha = kp.component_mul(&ew) + alpha_i;
+                let alpha = pi(x, dx, k, (&kp, &ki), &ew, c.rate_integral_limit);
                 let jw = j.component_mul(&w);
                 let torque = j.component_mul(&alpha) + w.cross(&jw);
                 (thrust, torque, sp)
@@ -669,6 +667,19 @@ fn mixer_inverse(rotors: &[RotorGeometry], thrust: f64, torque: f64) -> Vec<[f64
     (0..rotors.len())
         .map(|i| [pinv[(i, 0)], pinv[(i, 1)], pinv[(i, 2)], pinv[(i, 3)]])
         .collect()
+}
+
+/// The output k_p ⊙ e + clamp(k_i ⊙ I, ±limit) of a three-axis PI loop with its integrals at
+/// `x[k..k+3]` (their rates into `dx`, see [`integral_term`]).
+fn pi(
+    x: &[f64],
+    dx: &mut [f64],
+    k: usize,
+    (kp, ki): (&Vector3<f64>, &Vector3<f64>),
+    e: &Vector3<f64>,
+    limit: f64,
+) -> Vector3<f64> {
+    kp.component_mul(e) + integral_term(x, dx, k, ki, e, limit)
 }
 
 /// Integral term clamp(k_i ⊙ I, ±limit) of a PI loop with its integrals at `x[k..k+3]`, writing
