@@ -32,6 +32,7 @@ fn presets_lists_every_preset() {
             "hammond-gr",
             "trms",
             "trms-pid",
+            "trms-rotondo",
             "quad-hover",
             "quad-altitude",
             "quad-square",

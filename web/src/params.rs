@@ -135,10 +135,10 @@ pub fn all_params() -> impl Iterator<Item = &'static ParamSpec> {
         .chain(crate::quadrotor::panel::PARAMS)
 }
 
-/// Whether the panel key `key` acts in scenario `s` (a model pack may hide the keys of a
-/// controller that is not flying).
+/// Whether the panel key `key` acts in scenario `s` (a model pack hides the keys that do nothing
+/// there: a multirotor's idle controller, the twin rotor's physical motors in its identified form).
 pub fn acts(s: &rotorlab::scenario::Scenario, key: &str) -> bool {
-    crate::quadrotor::panel::acts(s, key)
+    crate::quadrotor::panel::acts(s, key) && crate::twin_rotor::panel::acts(s, key)
 }
 
 /// Parses typed entry: a number, optionally followed by the unit. Returns the value or a reason

@@ -18,6 +18,10 @@ const PRESETS: &[(&str, &str)] = &[
     ("hammond-gr", include_str!("../../presets/hammond-gr.toml")),
     ("trms", include_str!("../../presets/trms.toml")),
     ("trms-pid", include_str!("../../presets/trms-pid.toml")),
+    (
+        "trms-rotondo",
+        include_str!("../../presets/trms-rotondo.toml"),
+    ),
     ("quad-hover", include_str!("../../presets/quad-hover.toml")),
     (
         "quad-altitude",

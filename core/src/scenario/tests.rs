@@ -21,6 +21,7 @@ fn every_preset_parses_and_validates() {
             "hammond-gr",
             "trms",
             "trms-pid",
+            "trms-rotondo",
             "quad-hover",
             "quad-altitude",
             "quad-square",

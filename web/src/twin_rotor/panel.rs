@@ -4,6 +4,8 @@
 //! (a test in `params.rs` checks that every key is in the table and every slider in its range).
 
 use crate::params::{Group, ParamSpec, p};
+use rotorlab::models::twin_rotor::Form;
+use rotorlab::scenario::Scenario;
 
 /// The TRMS parameters of the panel, by group.
 pub const PARAMS: &[ParamSpec] = &[
@@ -27,3 +29,34 @@ pub const PARAMS: &[ParamSpec] = &[
     p("main.speed_per_volt", 50.0, 600.0, false, Group::Motors),
     p("tail.speed_per_volt", 50.0, 600.0, false, Group::Motors),
 ];
+
+/// Whether `key` acts in scenario `s`: the identified form has its own motors and friction
+/// (`identified.*`), so the physical form's rotor, motor and pivot-friction keys do nothing there.
+pub fn acts(s: &Scenario, key: &str) -> bool {
+    let Some(t) = s.twin_rotor() else {
+        return true;
+    };
+    let physical_only = key.starts_with("main.")
+        || key.starts_with("tail.")
+        || matches!(
+            key,
+            "beam.pitch_friction" | "beam.yaw_friction" | "beam.yaw_cable"
+        );
+    !(t.form == Form::Identified && physical_only)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_physical_forms_motor_keys_do_not_act_in_the_identified_form() {
+        let physical = Scenario::preset("trms-pid").unwrap();
+        let identified = Scenario::preset("trms-rotondo").unwrap();
+        assert!(acts(&physical, "main.time_constant"));
+        assert!(!acts(&identified, "main.time_constant"));
+        assert!(!acts(&identified, "beam.pitch_friction"));
+        assert!(acts(&identified, "control.pitch.kp"));
+        assert!(acts(&identified, "beam.counterweight_mass"));
+    }
+}

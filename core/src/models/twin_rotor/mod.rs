@@ -43,10 +43,14 @@
 //! `tail_thrust` (N), `main_motor_torque`, `tail_motor_torque` (N·m), `pitch_ref`, `yaw_ref`
 //! (rad), `yaw_momentum` (N·m·s, the vertical angular momentum S_h).
 
+mod identified;
 mod params;
 mod system;
 
-pub use params::{Beam, Control, Initial, Limits, Loop, PARAMS, RotorMotor, TwinRotorParams};
+pub use identified::{IdentifiedCoefficients, IdentifiedRates};
+pub use params::{
+    Beam, Control, Form, Identified, Initial, Limits, Loop, PARAMS, RotorMotor, TwinRotorParams,
+};
 pub use system::{
     BeamCoefficients, Loads, MAIN_SPEED, PITCH, PITCH_RATE, PLANT_LEN, TAIL_SPEED, TwinRotor, YAW,
     YAW_RATE, signed_square,
@@ -87,6 +91,17 @@ fn channel_units() -> &'static [&'static str] {
     UNITS.get_or_init(|| CHANNELS.iter().map(|(_, u)| *u).collect())
 }
 
+/// The identified form's units: its rotor speeds are in the identification's unit u.
+fn identified_channel_units() -> &'static [&'static str] {
+    static UNITS: OnceLock<Vec<&'static str>> = OnceLock::new();
+    UNITS.get_or_init(|| {
+        CHANNELS
+            .iter()
+            .map(|(n, u)| if n.ends_with("_speed") { "u" } else { *u })
+            .collect()
+    })
+}
+
 const INPUTS: [&str; 2] = ["main_voltage", "tail_voltage"];
 
 /// Label weight of a rotor speed per unit spin inertia (see [`Linearizable::dofs`]).
@@ -116,7 +131,7 @@ impl Linearizable for TwinRotor {
         Model::sample(self, t, x, y)
     }
     fn output_name(&self, i: usize) -> String {
-        format!("{} ({})", CHANNELS[i].0, CHANNELS[i].1)
+        format!("{} ({})", CHANNELS[i].0, Model::channel_units(self)[i])
     }
     fn tangent_scale(&self, x: &[f64], j: usize) -> f64 {
         x[j].abs()
@@ -193,7 +208,11 @@ impl Model for TwinRotor {
         channel_names()
     }
     fn channel_units(&self) -> &[&'static str] {
-        channel_units()
+        if self.identified.is_some() {
+            identified_channel_units()
+        } else {
+            channel_units()
+        }
     }
     fn sample(&mut self, t: f64, x: &[f64], out: &mut [f64]) -> Result<(), SystemError> {
         let mut dx = [0.0; PLANT_LEN + 4];

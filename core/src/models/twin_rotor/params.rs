@@ -16,6 +16,8 @@ use std::f64::consts::PI;
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct TwinRotorParams {
+    /// Which equations: the physical (Lagrangian) form, or Rotondo et al.'s identified form.
+    pub form: Form,
     /// Beam, counterweight, shields and pivot friction.
     pub beam: Beam,
     /// Main rotor (pitch, αv): thrust along the beam's normal at `beam.main_arm`.
@@ -28,12 +30,118 @@ pub struct TwinRotorParams {
     pub initial: Initial,
     /// Voltages, PID loops and set-points.
     pub control: Control,
+    /// The coefficients of the identified form (used when `form = "identified"`).
+    pub identified: Identified,
+}
+
+/// The equations a TRMS scenario uses.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Form {
+    /// RotorLab's Lagrangian model: first-order motors, the beam's exact inertial coupling.
+    #[default]
+    Physical,
+    /// Rotondo, Nejjari & Puig (2013)'s identified model: DC motors with quadratic drag, speeds
+    /// in the identification's own units, identified gyroscopic, cable and pitch-dependent
+    /// yaw torques (see [`Identified`]).
+    Identified,
+}
+
+/// The identified model of Rotondo, Nejjari & Puig (2013), as published with CHRONOS-MPC
+/// (`examples/TRMS/TRMS.m`). Its rotor speeds are in the identification's units (u, not
+/// rad/s), and its thrust and drag laws are written in those units: f(ω) = k± ω|ω|.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Identified {
+    /// k_a: motor torque constant, N·m/A.
+    pub torque_constant: f64,
+    /// R_a: armature resistance, Ω.
+    pub resistance: f64,
+    /// k_2: main motor's input gain, –.
+    pub main_gain: f64,
+    /// k_1: tail motor's input gain, –.
+    pub tail_gain: f64,
+    /// J_mr: main rotor's identified inertia, kg·m².
+    pub main_inertia: f64,
+    /// J_tr: tail rotor's identified inertia, kg·m².
+    pub tail_inertia: f64,
+    /// B_mr: main motor's viscous friction, N·m·s.
+    pub main_friction: f64,
+    /// B_tr: tail motor's viscous friction, N·m·s.
+    pub tail_friction: f64,
+    /// k_tvp: main rotor's drag torque per speed squared, turning forward.
+    pub main_drag_forward: f64,
+    /// k_tvn: main rotor's drag torque, turning backward.
+    pub main_drag_reverse: f64,
+    /// k_thp: tail rotor's drag torque, forward.
+    pub tail_drag_forward: f64,
+    /// k_thn: tail rotor's drag torque, backward.
+    pub tail_drag_reverse: f64,
+    /// k_fvp: main thrust per speed squared, forward.
+    pub main_thrust_forward: f64,
+    /// k_fvn: main thrust, backward.
+    pub main_thrust_reverse: f64,
+    /// k_fhp: tail thrust, forward.
+    pub tail_thrust_forward: f64,
+    /// k_fhn: tail thrust, backward.
+    pub tail_thrust_reverse: f64,
+    /// k_m: the main rotor's reaction on yaw per unit of its speed's rate.
+    pub reaction: f64,
+    /// k_g: the identified gyroscopic moment on pitch, per yaw rate and main thrust.
+    pub gyroscopic: f64,
+    /// k_ov: pitch friction, N·m·s/rad.
+    pub pitch_friction: f64,
+    /// k_oh: yaw friction, N·m·s/rad.
+    pub yaw_friction: f64,
+    /// k_chp: cable torque per radian of positive yaw, N·m/rad.
+    pub cable_positive: f64,
+    /// k_chn: cable torque per radian of negative yaw, N·m/rad.
+    pub cable_negative: f64,
+    /// k_cvp: pitch-dependent yaw torque k (αv − αv0)² above αv0, N·m/rad².
+    pub yaw_torque_above: f64,
+    /// k_cvn: the same below αv0, N·m/rad².
+    pub yaw_torque_below: f64,
+    /// αv0: the pitch about which the yaw torque is measured, rad.
+    pub yaw_torque_pitch: f64,
+}
+
+impl Default for Identified {
+    fn default() -> Self {
+        Identified {
+            torque_constant: 0.0202,
+            resistance: 8.0,
+            main_gain: 8.5,
+            tail_gain: 6.5,
+            main_inertia: 0.0254,
+            tail_inertia: 0.0059,
+            main_friction: 0.0026,
+            tail_friction: 0.0086,
+            main_drag_forward: 0.0168,
+            main_drag_reverse: 0.0155,
+            tail_drag_forward: 0.0027,
+            tail_drag_reverse: 0.0028,
+            main_thrust_forward: 0.3819,
+            main_thrust_reverse: 0.2197,
+            tail_thrust_forward: 0.0566,
+            tail_thrust_reverse: 0.0660,
+            reaction: 0.0017,
+            gyroscopic: 0.2,
+            pitch_friction: 0.1026,
+            yaw_friction: 0.0185,
+            cable_positive: 0.0158,
+            cable_negative: 0.0111,
+            yaw_torque_above: 0.0623,
+            yaw_torque_below: 0.0563,
+            yaw_torque_pitch: -0.619426178368110,
+        }
+    }
 }
 
 impl Default for TwinRotorParams {
     fn default() -> Self {
         let kf = 1.508e-7;
         TwinRotorParams {
+            form: Form::Physical,
             beam: Beam::default(),
             main: RotorMotor::default(),
             tail: RotorMotor {
@@ -48,6 +156,7 @@ impl Default for TwinRotorParams {
             limits: Limits::default(),
             initial: Initial::default(),
             control: Control::default(),
+            identified: Identified::default(),
         }
     }
 }
@@ -306,6 +415,7 @@ const BEAM: &str = "Beam";
 const ROTORS: &str = "Rotors";
 const CONTROL: &str = "Control";
 const START: &str = "Start and limits";
+const IDENT: &str = "Identified form";
 
 /// Every numeric key of `[twin_rotor]`, relative to the section.
 pub const PARAMS: &[ParamInfo] = &[
@@ -804,6 +914,206 @@ pub const PARAMS: &[ParamInfo] = &[
         TIME,
         CONTROL,
         "Square-wave period of the yaw set-point (0: one step).",
+    ),
+    p(
+        "identified.torque_constant",
+        "k_a",
+        "N·m/A",
+        (0.0, 10.0, true),
+        IDENT,
+        "Identified form: motor torque constant.",
+    ),
+    p(
+        "identified.resistance",
+        "R_a",
+        "Ω",
+        (0.0, 1e3, true),
+        IDENT,
+        "Identified form: armature resistance.",
+    ),
+    p(
+        "identified.main_gain",
+        "k_2",
+        "–",
+        (0.0, 1e3, true),
+        IDENT,
+        "Identified form: main motor input gain.",
+    ),
+    p(
+        "identified.tail_gain",
+        "k_1",
+        "–",
+        (0.0, 1e3, true),
+        IDENT,
+        "Identified form: tail motor input gain.",
+    ),
+    p(
+        "identified.main_inertia",
+        "J_mr",
+        "N·m·s/u",
+        (0.0, 10.0, true),
+        IDENT,
+        "Identified form: main rotor inertia.",
+    ),
+    p(
+        "identified.tail_inertia",
+        "J_tr",
+        "N·m·s/u",
+        (0.0, 10.0, true),
+        IDENT,
+        "Identified form: tail rotor inertia.",
+    ),
+    p(
+        "identified.main_friction",
+        "B_mr",
+        "N·m/u",
+        (0.0, 10.0, false),
+        IDENT,
+        "Identified form: main motor friction.",
+    ),
+    p(
+        "identified.tail_friction",
+        "B_tr",
+        "N·m/u",
+        (0.0, 10.0, false),
+        IDENT,
+        "Identified form: tail motor friction.",
+    ),
+    p(
+        "identified.main_drag_forward",
+        "k_tvp",
+        "N·m/u²",
+        (0.0, 10.0, false),
+        IDENT,
+        "Identified form: main drag torque per speed², forward.",
+    ),
+    p(
+        "identified.main_drag_reverse",
+        "k_tvn",
+        "N·m/u²",
+        (0.0, 10.0, false),
+        IDENT,
+        "Identified form: main drag torque per speed², backward.",
+    ),
+    p(
+        "identified.tail_drag_forward",
+        "k_thp",
+        "N·m/u²",
+        (0.0, 10.0, false),
+        IDENT,
+        "Identified form: tail drag torque per speed², forward.",
+    ),
+    p(
+        "identified.tail_drag_reverse",
+        "k_thn",
+        "N·m/u²",
+        (0.0, 10.0, false),
+        IDENT,
+        "Identified form: tail drag torque per speed², backward.",
+    ),
+    p(
+        "identified.main_thrust_forward",
+        "k_fvp",
+        "N/u²",
+        (0.0, 100.0, false),
+        IDENT,
+        "Identified form: main thrust per speed², forward.",
+    ),
+    p(
+        "identified.main_thrust_reverse",
+        "k_fvn",
+        "N/u²",
+        (0.0, 100.0, false),
+        IDENT,
+        "Identified form: main thrust per speed², backward.",
+    ),
+    p(
+        "identified.tail_thrust_forward",
+        "k_fhp",
+        "N/u²",
+        (0.0, 100.0, false),
+        IDENT,
+        "Identified form: tail thrust per speed², forward.",
+    ),
+    p(
+        "identified.tail_thrust_reverse",
+        "k_fhn",
+        "N/u²",
+        (0.0, 100.0, false),
+        IDENT,
+        "Identified form: tail thrust per speed², backward.",
+    ),
+    p(
+        "identified.reaction",
+        "k_m",
+        "N·m·s/u",
+        (0.0, 10.0, false),
+        IDENT,
+        "Identified form: main rotor's reaction on yaw.",
+    ),
+    p(
+        "identified.gyroscopic",
+        "k_g",
+        "m·s",
+        (0.0, 100.0, false),
+        IDENT,
+        "Identified form: gyroscopic moment per yaw rate and main thrust.",
+    ),
+    p(
+        "identified.pitch_friction",
+        "k_ov",
+        "N·m·s/rad",
+        (0.0, 10.0, false),
+        IDENT,
+        "Identified form: pitch friction.",
+    ),
+    p(
+        "identified.yaw_friction",
+        "k_oh",
+        "N·m·s/rad",
+        (0.0, 10.0, false),
+        IDENT,
+        "Identified form: yaw friction.",
+    ),
+    p(
+        "identified.cable_positive",
+        "k_chp",
+        "N·m/rad",
+        (0.0, 10.0, false),
+        IDENT,
+        "Identified form: cable torque per radian of positive yaw.",
+    ),
+    p(
+        "identified.cable_negative",
+        "k_chn",
+        "N·m/rad",
+        (0.0, 10.0, false),
+        IDENT,
+        "Identified form: cable torque per radian of negative yaw.",
+    ),
+    p(
+        "identified.yaw_torque_above",
+        "k_cvp",
+        "N·m/rad²",
+        (0.0, 10.0, false),
+        IDENT,
+        "Identified form: pitch-dependent yaw torque above αv0.",
+    ),
+    p(
+        "identified.yaw_torque_below",
+        "k_cvn",
+        "N·m/rad²",
+        (0.0, 10.0, false),
+        IDENT,
+        "Identified form: pitch-dependent yaw torque below αv0.",
+    ),
+    p(
+        "identified.yaw_torque_pitch",
+        "αv0",
+        "rad",
+        (-PI / 2.0, PI / 2.0, false),
+        IDENT,
+        "Identified form: the pitch of the yaw torque's minimum.",
     ),
 ];
 

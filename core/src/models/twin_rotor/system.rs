@@ -1,7 +1,8 @@
 //! The [`TwinRotor`] as an integrable [`System`]: x = [αv, αh, α̇v, α̇h, ω_m, ω_t, PID states].
 //! The equations are in the module documentation.
 
-use super::params::{Loop, RotorMotor, TwinRotorParams};
+use super::identified::{self, IdentifiedCoefficients};
+use super::params::{Form, Loop, RotorMotor, TwinRotorParams};
 use crate::control::{Pid, PidState};
 use crate::integrate::{System, SystemError};
 use crate::scenario::{Scenario, ScenarioError};
@@ -130,6 +131,8 @@ impl ClosedLoop {
 pub struct TwinRotor {
     pub(crate) p: TwinRotorParams,
     pub(crate) k: BeamCoefficients,
+    /// The identified form's coefficients, when the scenario uses that form.
+    pub(crate) identified: Option<IdentifiedCoefficients>,
     pub(crate) g: f64,
     /// Manual voltages (main, tail), V: the feed-forward of the loops; changed live by inputs.
     pub(crate) inputs: [f64; 2],
@@ -174,6 +177,7 @@ impl TwinRotor {
         let yaw_loop = close(&p.control.yaw);
         Ok(TwinRotor {
             k: BeamCoefficients::of(&p),
+            identified: (p.form == Form::Identified).then(|| IdentifiedCoefficients::of(&p)),
             inputs: [p.control.main_voltage, p.control.tail_voltage],
             g: s.run.gravity,
             p,
@@ -281,6 +285,25 @@ impl TwinRotor {
         let lim = &p.limits;
         let stop_v = self.stop(av, wv, lim.pitch_lower, lim.pitch_upper);
         let stop_h = self.stop(ah, wh, -lim.yaw_limit, lim.yaw_limit);
+        if let Some(ik) = &self.identified {
+            let r = identified::rates(p, ik, self.g, (av, ah, wv, wh, wm, wt), u, [stop_v, stop_h]);
+            dx[..PLANT_LEN].copy_from_slice(&[
+                wv,
+                wh,
+                r.pitch_acc,
+                r.yaw_acc,
+                r.main_acc,
+                r.tail_acc,
+            ]);
+            self.loop_rates(t, x, dx);
+            let ctl = &p.control;
+            return Loads {
+                voltage: u,
+                thrust: r.thrust,
+                motor_torque: r.motor_torque,
+                reference: [ctl.pitch.reference(t), ctl.yaw.reference(t)],
+            };
+        }
 
         // Pitch: (J_v + J_t) α̈v = g[(A−B)cos αv − C sin αv] + l_m F_m − k_v α̇v − J_t ω̇_t − Q_t
         //        + ½(D − E) sin 2αv α̇h² − L_m α̇h sin αv + stop.
@@ -311,10 +334,25 @@ impl TwinRotor {
         dx[YAW_RATE] = ah_dd;
         dx[MAIN_SPEED] = wm_dot;
         dx[TAIL_SPEED] = wt_dot;
+        self.loop_rates(t, x, dx);
         let ctl = &p.control;
+        Loads {
+            voltage: u,
+            thrust: [thrust_m, thrust_t],
+            motor_torque: [
+                jm * (wm_dot + ah_dd * c - wh * wv * s) + drag_m,
+                jt * (wt_dot + av_dd) + drag_t,
+            ],
+            reference: [ctl.pitch.reference(t), ctl.yaw.reference(t)],
+        }
+    }
+
+    /// The closed loops' state rates (integral and filter) at (t, x), into `dx`.
+    fn loop_rates(&self, t: f64, x: &[f64], dx: &mut [f64]) {
+        let ctl = &self.p.control;
         for (cl, lp, angle) in [
-            (self.pitch_loop, &ctl.pitch, av),
-            (self.yaw_loop, &ctl.yaw, ah),
+            (self.pitch_loop, &ctl.pitch, x[PITCH]),
+            (self.yaw_loop, &ctl.yaw, x[YAW]),
         ] {
             if let Some(cl) = cl {
                 let (e, st, j) = (lp.reference(t) - angle, cl.state(x), cl.states);
@@ -331,21 +369,16 @@ impl TwinRotor {
                 }
             }
         }
-        Loads {
-            voltage: u,
-            thrust: [thrust_m, thrust_t],
-            motor_torque: [
-                jm * (wm_dot + ah_dd * c - wh * wv * s) + drag_m,
-                jt * (wt_dot + av_dd) + drag_t,
-            ],
-            reference: [ctl.pitch.reference(t), ctl.yaw.reference(t)],
-        }
     }
 
     /// Vertical angular momentum S_h = J_h α̇h + J_m (ω_m + α̇h cos αv) cos αv, N·m·s: conserved
     /// when no yaw moment acts from outside (tail thrust, rotor drag, friction, cable, stops).
     pub fn yaw_momentum(&self, x: &[f64]) -> f64 {
         let c = x[PITCH].cos();
+        if let Some(ik) = &self.identified {
+            // The identified form's S_h = J_h α̇h + k_m ω_m cos αv.
+            return ik.jh(x[PITCH]) * x[YAW_RATE] + self.p.identified.reaction * x[MAIN_SPEED] * c;
+        }
         self.k.jh(x[PITCH]) * x[YAW_RATE]
             + self.p.main.spin_inertia * (x[MAIN_SPEED] + x[YAW_RATE] * c) * c
     }

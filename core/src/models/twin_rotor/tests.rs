@@ -406,3 +406,93 @@ fn locus_against_the_pitch_gain_matches_the_characteristic_polynomial() {
         }
     }
 }
+
+/// The identified form with its loops open and the given voltages.
+fn rotondo_open(main: f64, tail: f64) -> Scenario {
+    let mut s = Scenario::preset("trms-rotondo").unwrap();
+    let p = params_mut(&mut s);
+    p.control.pitch.enabled = false;
+    p.control.yaw.enabled = false;
+    p.control.main_voltage = main;
+    p.control.tail_voltage = tail;
+    s
+}
+
+#[test]
+fn identified_form_rests_at_the_sources_own_alpha_v0() {
+    let mut s = rotondo_open(0.0, 0.0);
+    s.run.duration = 120.0;
+    let p = params_mut(&mut s);
+    p.initial.main_speed = 0.0;
+    p.initial.tail_speed = 0.0;
+    let k = IdentifiedCoefficients::of(s.twin_rotor().unwrap());
+    // Rotondo et al. measure the pitch-dependent yaw torque from αv0 = −0.619426178368110 rad,
+    // the rest angle atan((K_A − K_B)/K_C) of their masses.
+    assert!((k.rest_pitch() - (-0.619426178368110)).abs() < 1e-12);
+    let (_, x) = run(&s, 120.0);
+    assert!(
+        (x[PITCH] - k.rest_pitch()).abs() < 1e-6,
+        "pitch {}",
+        x[PITCH]
+    );
+}
+
+#[test]
+fn identified_balance_from_the_closed_forms_holds_the_beam_level() {
+    let s = Scenario::preset("trms-rotondo").unwrap();
+    let p = s.twin_rotor().unwrap();
+    let (id, b) = (&p.identified, &p.beam);
+    let k = IdentifiedCoefficients::of(p);
+    let g = s.run.gravity;
+    // Level: l_m k_fvp ω_m² = −g(K_A − K_B); the yaw torque f6(0) = k_cvp αv0² is held by the
+    // tail running backward, l_t k_fhn ω_t² = f6(0); each motor at its steady speed,
+    // (k_a k/R_a) u = (B + k_a²/R_a) ω + f_drag(ω).
+    let wm = (-g * (k.ka - k.kb) / (b.main_arm * id.main_thrust_forward)).sqrt();
+    let f6 = id.yaw_torque_above * id.yaw_torque_pitch.powi(2);
+    let wt = -(f6 / (b.tail_arm * id.tail_thrust_reverse)).sqrt();
+    let (ka, ra) = (id.torque_constant, id.resistance);
+    let um = ((id.main_friction + ka * ka / ra) * wm + id.main_drag_forward * wm * wm)
+        / (ka * id.main_gain / ra);
+    let ut = ((id.tail_friction + ka * ka / ra) * wt - id.tail_drag_reverse * wt * wt)
+        / (ka * id.tail_gain / ra);
+    // The preset's rounded values.
+    assert!((p.control.main_voltage - um).abs() < 1e-5 && (p.initial.main_speed - wm).abs() < 1e-5);
+    assert!((p.control.tail_voltage - ut).abs() < 1e-5 && (p.initial.tail_speed - wt).abs() < 1e-5);
+    let mut s = rotondo_open(um, ut);
+    let q = params_mut(&mut s);
+    q.initial.main_speed = wm;
+    q.initial.tail_speed = wt;
+    let mut m = TwinRotor::new(&s).unwrap();
+    let x = m.initial_state();
+    let mut dx = vec![0.0; x.len()];
+    m.derivative(0.0, &x, &mut dx).unwrap();
+    assert!(dx.iter().all(|d| d.abs() < 1e-12), "ẋ = {dx:?}");
+}
+
+#[test]
+fn identified_open_loop_balance_is_unstable_and_the_preset_loops_hold_it() {
+    let open = rotondo_open(1.43767, -0.81646);
+    let report = scenario_modes(&open, OperatingPoint::Equilibrium, Frame::Auto).unwrap();
+    let worst = report
+        .modes
+        .iter()
+        .map(|m| m.eigenvalue().re)
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!(worst > 0.05, "open loop: largest real part {worst}");
+    let closed = Scenario::preset("trms-rotondo").unwrap();
+    let report = scenario_modes(&closed, OperatingPoint::Equilibrium, Frame::Auto).unwrap();
+    let worst = report
+        .modes
+        .iter()
+        .map(|m| m.eigenvalue().re)
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!(worst < 0.0, "closed loop: largest real part {worst}");
+    // And the channels say the speeds are in the identification's unit.
+    let m = TwinRotor::new(&closed).unwrap();
+    let i = m
+        .channel_names()
+        .iter()
+        .position(|c| c == "main_speed")
+        .unwrap();
+    assert_eq!(m.channel_units()[i], "u");
+}
