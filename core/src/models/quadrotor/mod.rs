@@ -13,8 +13,9 @@
 //! # Equations
 //! The airframe is one body on the multibody engine's free joint, so Newton–Euler with
 //! m v̇ = F and J ω̇ + ω × J ω = τ in body axes. The loads, in body axes:
-//! - rotor k: thrust F_k = k_η ω_k² along +z at its hub; rotor drag −k_d ω_k v⊥ at the hub,
-//!   against the hub's in-plane air velocity (edgewise flight and wind); the motor's reaction
+//! - rotor k: thrust F_k = k_η ω_k² − k_z ω_k v_z along +z at its hub (v_z the hub's axial air
+//!   velocity: induced inflow); rotor drag −k_d ω_k v⊥ at the hub, against the hub's in-plane
+//!   air velocity (edgewise flight and wind); the motor's reaction
 //!   −s_k k_m ω_k² about z. Rotor spin inertia is left out (no gyroscopic or spin-up torque);
 //! - body drag −diag(K1, K2, K3) v_air and rate damping −diag(K4, K5, K6) ω (paper 002's
 //!   K's, linear), with v_air = v − w(t) the velocity relative to the wind;

@@ -87,6 +87,10 @@ pub struct Rotors {
     pub torque: f64,
     /// k_d: rotor drag H = −k_d ω v⊥, against the in-plane air velocity of the hub, N·s²/(rad·m).
     pub drag: f64,
+    /// k_z: induced-inflow thrust change −k_z ω v_z, with v_z the hub's air velocity along the
+    /// rotor axis (a climbing or updraft-free rotor loses thrust, one in an updraft gains it),
+    /// N·s²/(rad·m).
+    pub inflow: f64,
     /// τ_m: motor time constant of the first-order speed response, s.
     pub time_constant: f64,
     /// Lowest commanded speed, rad/s.
@@ -106,6 +110,7 @@ impl Default for Rotors {
             thrust: 2.3e-8,
             torque: 7.8e-10,
             drag: 1.025e-6,
+            inflow: 7.553e-7,
             time_constant: 0.072,
             speed_min: 0.0,
             speed_max: 2500.0,
@@ -601,6 +606,14 @@ pub const PARAMS: &[ParamInfo] = &[
         COEF0,
         ROTORS,
         "In-plane drag of a rotor per rotor speed and in-plane airspeed.",
+    ),
+    p(
+        "rotors.inflow",
+        "Inflow k_z",
+        "N·s²/(rad·m)",
+        COEF0,
+        ROTORS,
+        "Thrust lost per rotor speed and axial airspeed through the rotor (climb, updraft).",
     ),
     p(
         "rotors.time_constant",

@@ -478,11 +478,13 @@ impl Quadrotor {
         for (i, rotor) in self.rotors.iter().enumerate() {
             let speed = x[MOTORS + i];
             let thrust = rp.thrust * speed * speed.abs();
-            thrust_total += thrust;
             // Rotor drag: against the hub's in-plane air velocity, growing with the rotor speed.
             let v_hub = v_air + w_body.cross(&rotor.hub);
             let h = -rp.drag * speed.abs();
-            let f = Vector3::new(h * v_hub.x, h * v_hub.y, thrust);
+            // Induced inflow: axial air through the rotor (a climb) lowers its thrust.
+            let axial = -rp.inflow * speed.abs() * v_hub.z;
+            let f = Vector3::new(h * v_hub.x, h * v_hub.y, thrust + axial);
+            thrust_total += f.z;
             force += f;
             moment += rotor.hub.cross(&f);
             // The motor's reaction to the rotor's drag torque turns the airframe against the spin.

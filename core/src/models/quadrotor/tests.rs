@@ -242,6 +242,9 @@ fn linearized_step() -> (Scenario, f64, f64) {
     p.rotors.time_constant = 1e-3;
     p.rotors.speed_max = 2e4;
     p.rotors.drag = 0.0;
+    // The feedback linearization cancels gravity and tilt, not the thrust a climbing rotor loses
+    // to inflow: the closed form holds without it.
+    p.rotors.inflow = 0.0;
     p.control.step = Point {
         z: 0.5,
         ..Point::default()
@@ -457,4 +460,35 @@ fn the_hexarotor_hovers_and_turns_with_its_clockwise_rotors() {
             assert!(dw > 0.0, "rotor {} (clockwise) {dw}", k + 1);
         }
     }
+}
+
+#[test]
+fn in_an_updraft_it_hovers_on_less_speed_by_the_inflow_and_drag_closed_form() {
+    // Hovering still in an updraft w: the hub's axial air velocity is −w, so each rotor gives
+    // k_η ω² + k_z ω w, and the body drag K3 w lifts too: n (k_η ω² + k_z ω w) = m g − K3 w.
+    let mut s = Scenario::preset("quad-square").unwrap();
+    let w = 1.5;
+    let p = params_mut(&mut s);
+    p.wind.z = w;
+    p.mission.waypoints.clear();
+    p.initial.z = 1.5;
+    p.initial.hovering = true;
+    p.control.target.z = 1.5;
+    let (m, g) = (p.frame.mass, 9.81);
+    let (k_eta, k_z, k3, n) = (p.rotors.thrust, p.rotors.inflow, p.drag.z, 4.0);
+    let c = (m * g - k3 * w) / n;
+    let expected = (-k_z * w + ((k_z * w).powi(2) + 4.0 * k_eta * c).sqrt()) / (2.0 * k_eta);
+    // Flown there: the climb loop's integral finds the thrust (the slowest pole is a few
+    // seconds; 60 s settles it far below the tolerance).
+    let (_, x) = run(&s, 60.0);
+    for k in 0..4 {
+        let speed = x[MOTORS + k];
+        assert!(
+            (speed - expected).abs() < 1e-6 * expected,
+            "{speed} vs {expected}"
+        );
+    }
+    assert!((x[POSITION + 2] - 1.5).abs() < 1e-6, "it holds its height");
+    // Less than in still air.
+    assert!(expected < Quadrotor::new(&s).unwrap().hover_speed() - 1.0);
 }
