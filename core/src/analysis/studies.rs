@@ -87,6 +87,30 @@ pub struct Operating {
     pub residual: Option<f64>,
 }
 
+/// How long a closed-loop rig is flown to give Newton a second start, s (at most its run).
+const SETTLE_TIME: f64 = 30.0;
+/// The latest step time the models accept, s (their tables' limit).
+const LATEST_STEP: f64 = 1e6;
+
+/// The state of `s` after `seconds` (at most its run's duration) of simulation, holding the
+/// set-point of t = 0 (its steps moved to the end of their range, past the simulated time).
+fn settle(s: &Scenario, seconds: f64) -> Result<Vec<f64>, AnalysisError> {
+    let mut held = s.clone();
+    if let Some(q) = held.quadrotor_mut() {
+        q.control.step_time = LATEST_STEP;
+    }
+    if let Some(t) = held.twin_rotor_mut() {
+        t.control.pitch.step_time = LATEST_STEP;
+        t.control.yaw.step_time = LATEST_STEP;
+    }
+    let mut sim = Simulation::new(&held).map_err(scenario_err)?;
+    let t = seconds.min(s.run.duration);
+    while sim.time() < t - 0.5 * sim.dt() {
+        sim.step()?;
+    }
+    Ok(sim.state().to_vec())
+}
+
 /// Builds the model of `s` and finds the operating point `at`.
 pub fn operating_point(s: &Scenario, at: OperatingPoint) -> Result<Operating, AnalysisError> {
     let mut heli = AnyModel::new(s).map_err(scenario_err)?;
@@ -127,18 +151,22 @@ pub fn operating_point(s: &Scenario, at: OperatingPoint) -> Result<Operating, An
             })
         }
         OperatingPoint::Equilibrium => {
-            let frozen = heli.equilibrium_frozen();
+            let options = EquilibriumOptions {
+                frozen: heli.equilibrium_frozen(),
+                tolerance: 1e-8,
+                ..Default::default()
+            };
             let x0 = heli.initial_state();
-            let eq = find_equilibrium(
-                &mut heli,
-                0.0,
-                &x0,
-                &EquilibriumOptions {
-                    frozen,
-                    tolerance: 1e-8,
-                    ..Default::default()
-                },
-            )?;
+            let eq = match find_equilibrium(&mut heli, 0.0, &x0, &options) {
+                Ok(eq) => eq,
+                // A closed-loop rig may start outside Newton's basin (a multirotor in wind starts
+                // from its still-air hover): fly it for a while and start Newton where it settles.
+                Err(first) if heli.capabilities().setpoints => {
+                    let settled = settle(s, SETTLE_TIME).map_err(|_| first.clone())?;
+                    find_equilibrium(&mut heli, 0.0, &settled, &options).map_err(|_| first)?
+                }
+                Err(e) => return Err(e),
+            };
             Ok(Operating {
                 model: heli,
                 time: 0.0,

@@ -489,6 +489,16 @@ fn in_an_updraft_it_hovers_on_less_speed_by_the_inflow_and_drag_closed_form() {
         );
     }
     assert!((x[POSITION + 2] - 1.5).abs() < 1e-6, "it holds its height");
+    // Newton does not reach it from the still-air hover; the shared equilibrium search then
+    // flies the rig to where it settles and starts again there.
+    let op = crate::analysis::operating_point(&s, OperatingPoint::Equilibrium).unwrap();
+    for k in 0..4 {
+        let speed = op.state[MOTORS + k];
+        assert!(
+            (speed - expected).abs() < 1e-9 * expected,
+            "{speed} vs {expected}"
+        );
+    }
     // Less than in still air.
     assert!(expected < Quadrotor::new(&s).unwrap().hover_speed() - 1.0);
 }
