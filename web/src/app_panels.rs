@@ -353,9 +353,14 @@ impl RotorLabApp {
                             pick = Some(value);
                         }
                     }
-                });
+                })
+                .response
+                .on_hover_text(
+                    "Another controller starts the run again from t = 0: each has its own states.",
+                );
         });
         if let Some(value) = pick {
+            // Each controller has its own states, so the run starts again from t = 0.
             self.set_param("control.mode", value);
         }
         if mode == ControlMode::Manual {
