@@ -370,10 +370,8 @@ impl RotorLabApp {
             }
         }
         let caption = ui.label("Waypoints x, y, z (m), ';' between points:");
-        let mut text = self
-            .waypoint_text
-            .take()
-            .unwrap_or_else(|| waypoints_text(&points));
+        let shown = waypoints_text(&points);
+        let mut text = self.waypoint_text.take().unwrap_or_else(|| shown.clone());
         let edit = ui
             .add(
                 egui::TextEdit::singleline(&mut text)
@@ -404,7 +402,7 @@ impl RotorLabApp {
                     self.waypoint_text = Some(text);
                 }
             }
-        } else if edit.has_focus() || text != waypoints_text(&points) {
+        } else if edit.has_focus() || text != shown {
             self.waypoint_text = Some(text);
         }
     }

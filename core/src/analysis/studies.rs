@@ -89,22 +89,14 @@ pub struct Operating {
 
 /// How long a closed-loop rig is flown to give Newton a second start, s (at most its run).
 const SETTLE_TIME: f64 = 30.0;
-/// The latest step time the models accept, s (their tables' limit).
-const LATEST_STEP: f64 = 1e6;
 
 /// The state of `s` after `seconds` (at most its run's duration) of simulation, holding the
-/// set-point of t = 0 (its steps moved to the end of their range, past the simulated time).
+/// set-point of t = 0 (its steps moved past the simulated time).
 fn settle(s: &Scenario, seconds: f64) -> Result<Vec<f64>, AnalysisError> {
-    let mut held = s.clone();
-    if let Some(q) = held.quadrotor_mut() {
-        q.control.step_time = LATEST_STEP;
-    }
-    if let Some(t) = held.twin_rotor_mut() {
-        t.control.pitch.step_time = LATEST_STEP;
-        t.control.yaw.step_time = LATEST_STEP;
-    }
-    let mut sim = Simulation::new(&held).map_err(scenario_err)?;
     let t = seconds.min(s.run.duration);
+    let mut held = s.clone();
+    held.model.hold_setpoints(t);
+    let mut sim = Simulation::new(&held).map_err(scenario_err)?;
     while sim.time() < t - 0.5 * sim.dt() {
         sim.step()?;
     }

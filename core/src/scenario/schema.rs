@@ -51,6 +51,16 @@ impl ModelParams {
             ModelParams::Quadrotor(_) => ModelKind::Quadrotor,
         }
     }
+
+    /// Holds every set-point at its value of t = 0: each model's steps and square waves start
+    /// `at` seconds (s) or later (for studies that fly a scenario to where it settles).
+    pub fn hold_setpoints(&mut self, at: f64) {
+        match self {
+            ModelParams::Helicopter(_) => {}
+            ModelParams::TwinRotor(t) => t.control.hold_setpoints(at),
+            ModelParams::Quadrotor(q) => q.control.step_time = q.control.step_time.max(at),
+        }
+    }
 }
 
 /// The model families, one per scenario section.

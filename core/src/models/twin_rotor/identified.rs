@@ -15,32 +15,24 @@
 //! are RotorLab's (`limits`): the identified model has none.
 
 use super::params::{Identified, TwinRotorParams};
-use super::system::signed_square;
+use super::system::{BeamCoefficients, signed_square};
 
-/// The identified model's mass coefficients.
+/// The identified model's mass coefficients. Its K_A, K_B, K_C, K_F are the Feedback manual's
+/// A, B, C, F ([`BeamCoefficients`]), its K_D is E and its K_E is D; it adds K_H and its own J_v.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IdentifiedCoefficients {
-    /// K_A = (m_t/2 + m_tr + m_ts) l_t, kg·m.
-    pub ka: f64,
-    /// K_B = (m_m/2 + m_mr + m_ms) l_m, kg·m.
-    pub kb: f64,
-    /// K_C = m_b l_b/2 + m_cb l_cb, kg·m.
-    pub kc: f64,
-    /// K_D = (m_m/3 + m_mr + m_ms) l_m² + (m_t/3 + m_tr + m_ts) l_t², kg·m².
-    pub kd: f64,
-    /// K_E = m_b l_b²/3 + m_cb l_cb², kg·m².
-    pub ke: f64,
-    /// K_F = m_ms r_ms² + m_ts r_ts²/2, kg·m².
-    pub kf: f64,
+    /// A, B, C, D, E, F of the beam (its J_v is not the identified one).
+    pub beam: BeamCoefficients,
     /// K_H = K_A l_t + K_B l_m + m_b l_b²/2 + m_cb l_cb, as the source writes it.
     pub kh: f64,
-    /// J_v, kg·m².
+    /// The identified J_v (½ m_ts r_ts² for the tail shield), kg·m².
     pub jv: f64,
 }
 
 impl IdentifiedCoefficients {
     /// The coefficients of a parameter set's beam.
     pub fn of(p: &TwinRotorParams) -> Self {
+        let beam = BeamCoefficients::of(p);
         let b = &p.beam;
         let (lm, lt, lb, lcb) = (
             b.main_arm,
@@ -48,49 +40,23 @@ impl IdentifiedCoefficients {
             b.counterweight_rod,
             b.counterweight_arm,
         );
-        let ka = (0.5 * b.tail_beam_mass + b.tail_motor_mass + b.tail_shield_mass) * lt;
-        let kb = (0.5 * b.main_beam_mass + b.main_motor_mass + b.main_shield_mass) * lm;
-        let kc = 0.5 * b.counterweight_rod_mass * lb + b.counterweight_mass * lcb;
-        let kd = (b.main_beam_mass / 3.0 + b.main_motor_mass + b.main_shield_mass) * lm * lm
-            + (b.tail_beam_mass / 3.0 + b.tail_motor_mass + b.tail_shield_mass) * lt * lt;
-        let ke = b.counterweight_rod_mass * lb * lb / 3.0 + b.counterweight_mass * lcb * lcb;
-        let kf = b.main_shield_mass * b.main_shield_radius.powi(2)
-            + 0.5 * b.tail_shield_mass * b.tail_shield_radius.powi(2);
-        let kh = ka * lt
-            + kb * lm
+        let kh = beam.a * lt
+            + beam.b * lm
             + 0.5 * b.counterweight_rod_mass * lb * lb
             + b.counterweight_mass * lcb;
-        let jv = b.main_motor_mass * lm * lm
-            + b.main_beam_mass * lm * lm / 3.0
-            + b.counterweight_mass * lcb * lcb
-            + b.counterweight_rod_mass * lb * lb / 3.0
-            + b.tail_motor_mass * lt * lt
-            + b.tail_beam_mass * lt * lt / 3.0
-            + 0.5 * b.main_shield_mass * b.main_shield_radius.powi(2)
-            + b.main_shield_mass * lm * lm
-            + 0.5 * b.tail_shield_mass * b.tail_shield_radius.powi(2)
-            + b.tail_shield_mass * lt * lt;
-        IdentifiedCoefficients {
-            ka,
-            kb,
-            kc,
-            kd,
-            ke,
-            kf,
-            kh,
-            jv,
-        }
+        // The Feedback J_v with the tail shield's ½ m_ts r_ts² in place of m_ts r_ts².
+        let jv = beam.jv - 0.5 * b.tail_shield_mass * b.tail_shield_radius.powi(2);
+        IdentifiedCoefficients { beam, kh, jv }
     }
 
     /// J_h(αv) = K_D cos²αv + K_E sin²αv + K_F, kg·m².
     pub fn jh(&self, pitch: f64) -> f64 {
-        let (s, c) = pitch.sin_cos();
-        self.kd * c * c + self.ke * s * s + self.kf
+        self.beam.jh(pitch)
     }
 
     /// The rest angle with the motors off, atan((K_A − K_B)/K_C), rad.
     pub fn rest_pitch(&self) -> f64 {
-        ((self.ka - self.kb) / self.kc).atan()
+        self.beam.rest_pitch()
     }
 }
 
@@ -172,13 +138,13 @@ pub fn rates(
     } else {
         id.yaw_torque_below * d * d
     };
-    let jh = k.jh(av);
+    let (kb, jh) = (&k.beam, k.jh(av));
     let yaw_acc = (lt * fh * c - id.yaw_friction * wh - cable + f6 + stops[1]) / jh
-        + id.reaction * wm * s * wv * (k.kd * c * c - k.ke * s * s - k.kf - 2.0 * k.ke * c * c)
+        + id.reaction * wm * s * wv * (kb.e * c * c - kb.d * s * s - kb.f - 2.0 * kb.d * c * c)
             / (jh * jh)
         + id.reaction * c * main_acc / jh;
     let pitch_acc = (lm * fv + id.gyroscopic * wh * fv * c - id.pitch_friction * wv
-        + g * ((k.ka - k.kb) * c - k.kc * s)
+        + g * ((kb.a - kb.b) * c - kb.c * s)
         - wh * wh * k.kh * s * c
         + stops[0])
         / k.jv;

@@ -383,6 +383,15 @@ impl Default for Loop {
     }
 }
 
+impl Control {
+    /// Moves both loops' set-point steps to `at` (s) or later.
+    pub fn hold_setpoints(&mut self, at: f64) {
+        for l in [&mut self.pitch, &mut self.yaw] {
+            l.step_time = l.step_time.max(at);
+        }
+    }
+}
+
 impl Loop {
     /// The set-point r(t), rad.
     pub fn reference(&self, t: f64) -> f64 {

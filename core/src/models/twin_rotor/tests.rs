@@ -447,7 +447,7 @@ fn identified_balance_from_the_closed_forms_holds_the_beam_level() {
     // Level: l_m k_fvp ω_m² = −g(K_A − K_B); the yaw torque f6(0) = k_cvp αv0² is held by the
     // tail running backward, l_t k_fhn ω_t² = f6(0); each motor at its steady speed,
     // (k_a k/R_a) u = (B + k_a²/R_a) ω + f_drag(ω).
-    let wm = (-g * (k.ka - k.kb) / (b.main_arm * id.main_thrust_forward)).sqrt();
+    let wm = (-g * (k.beam.a - k.beam.b) / (b.main_arm * id.main_thrust_forward)).sqrt();
     let f6 = id.yaw_torque_above * id.yaw_torque_pitch.powi(2);
     let wt = -(f6 / (b.tail_arm * id.tail_thrust_reverse)).sqrt();
     let (ka, ra) = (id.torque_constant, id.resistance);
