@@ -1,8 +1,9 @@
 //! Benchmark: the cost of blade-element aerodynamics. Times the seed helicopter (`seed-spinup`,
 //! 4 blades) at its full speed in vacuum and with the aerodynamics on every blade (15 stations,
 //! uniform inflow, NACA 23012), interleaved, and the five-blade rotor of paper 001
-//! (`five-blade-hover`) in vacuum and in air. Prints medians of seven runs of 4 s each and the
-//! ratio. Target (issue: rotor aerodynamics): the seed helicopter in air at most 2× its vacuum
+//! (`five-blade-hover`) in vacuum and in air. Short samples of 0.5 s alternate between the two,
+//! 31 of each; prints the fastest sample of each side and their ratio (on a shared machine the
+//! fastest is the one least disturbed), and the medians. Target (issue: rotor aerodynamics): the seed helicopter in air at most 2× its vacuum
 //! step. A bench binary (harness = false): `cargo bench -p rotorlab-core --bench aero`.
 
 use rotorlab::models::Simulation;
@@ -10,7 +11,9 @@ use rotorlab::scenario::Scenario;
 use std::hint::black_box;
 use std::time::Instant;
 
-const SECONDS: f64 = 4.0;
+const SECONDS: f64 = 0.5;
+/// Samples of each side.
+const SAMPLES: usize = 31;
 
 /// Wall time per step, µs, of one run of `s` for [`SECONDS`].
 fn per_step(s: &Scenario) -> f64 {
@@ -29,18 +32,25 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
-/// Interleaved medians (µs per step) of `vacuum` and `air`.
+fn fastest(v: &[f64]) -> f64 {
+    v.iter().copied().fold(f64::INFINITY, f64::min)
+}
+
+/// Interleaved samples (µs per step) of `vacuum` and `air`: fastest and median of each.
 fn compare(name: &str, vacuum: &Scenario, air: &Scenario) {
     let (mut a, mut b) = (Vec::new(), Vec::new());
-    for _ in 0..7 {
+    for _ in 0..SAMPLES {
         a.push(per_step(vacuum));
         b.push(per_step(air));
     }
-    let (a, b) = (median(a), median(b));
+    let (fa, fb) = (fastest(&a), fastest(&b));
+    let (ma, mb) = (median(a), median(b));
     println!(
-        "{name}: vacuum {a:.2} µs per RK4 step, in air {b:.2} µs ({:.2}×; {:.0}× real time at 1 ms)",
-        b / a,
-        1e3 / b
+        "{name}: vacuum {fa:.2} µs per RK4 step, in air {fb:.2} µs: {:.2}× (fastest of {SAMPLES}); \
+         medians {ma:.2} and {mb:.2} µs ({:.2}×); {:.0}× real time at 1 ms",
+        fb / fa,
+        mb / ma,
+        1e3 / mb
     );
 }
 

@@ -455,17 +455,24 @@ async function testLessons(base, figures) {
       }
     }
     // At 10× and as fast as possible: the real-time factor the page reaches on this machine
-    // (a run long enough not to finish while it is measured).
-    for (const [speed, label] of [["10", "10x"], ["max", "max"]]) {
-      const { page } = await openLesson(context, base, `lesson=spinup&speed=${speed}&run.duration=600`);
+    // (a run long enough not to finish while it is measured), in vacuum and with the rotors in air
+    // (the seed helicopter with blade-element aerodynamics, and the five-blade rotor's lesson).
+    for (const [fragment, label] of [
+      ["lesson=spinup&speed=10", "spinup: real-time factor at 10x"],
+      ["lesson=spinup&speed=max", "spinup: real-time factor at max"],
+      ["lesson=spinup&preset=seed-in-air&speed=max", "seed-in-air: real-time factor at max"],
+      ["lesson=thrust&speed=max", "thrust (five-blade rotor in air): real-time factor at max"],
+    ]) {
+      const { page } = await openLesson(context, base, `${fragment}&run.duration=600`);
       await page.waitForTimeout(2000);
       const a = await status(page); const t0 = Date.now();
       await page.waitForTimeout(4000);
       const b = await status(page);
       const wall = (Date.now() - t0) / 1000;
-      figures[`spinup: real-time factor at ${label} (SwiftShader frame rate)`] = +((b.sim_time - a.sim_time) / wall).toFixed(1);
-      figures[`spinup: frames per second at ${label} (SwiftShader)`] = +((b.frames - a.frames) / wall).toFixed(1);
-      check(!b.paused && !b.last_error, `spinup at ${label}: still running after ${b.sim_time.toFixed(1)} s`, b.last_error || "");
+      figures[`${label} (SwiftShader frame rate)`] = +((b.sim_time - a.sim_time) / wall).toFixed(1);
+      figures[`${label}: frames per second (SwiftShader)`] = +((b.frames - a.frames) / wall).toFixed(1);
+      check(!b.paused && !b.last_error && b.preset === (fragment.match(/preset=([^&]+)/)?.[1] ?? b.preset),
+        `${label}: still running after ${b.sim_time.toFixed(1)} s (${b.preset})`, b.last_error || "");
       await page.close();
     }
   } catch (err) {

@@ -80,31 +80,58 @@ impl Polar {
     #[inline]
     pub fn coefficients(&self, alpha: f64) -> Coefficients {
         match &self.kind {
-            PolarKind::Thin { lift_slope, drag } => {
-                let a = (alpha + FRAC_PI_2).rem_euclid(PI) - FRAC_PI_2;
-                Coefficients {
-                    lift: lift_slope * a,
-                    drag: *drag,
-                    moment: 0.0,
-                }
-            }
-            PolarKind::Table { samples } => {
-                // α from atan2 plus a pitch lies within a turn of [−π, π): wrap by adding or
-                // subtracting turns (no division on the common path).
-                let mut a = alpha;
-                if !(-PI..PI).contains(&a) {
-                    a = wrap(a);
-                }
-                let x = (a + PI) * (1.0 / GRID_DEG.to_radians());
-                let i = (x as usize).min(samples.len() - 2);
-                let s = x - i as f64;
-                let (c0, c1) = (&samples[i], &samples[i + 1]);
-                Coefficients {
-                    lift: c0[0] + s * (c1[0] - c0[0]),
-                    drag: c0[1] + s * (c1[1] - c0[1]),
-                    moment: c0[2] + s * (c1[2] - c0[2]),
-                }
-            }
+            PolarKind::Thin { lift_slope, drag } => thin(*lift_slope, *drag, alpha),
+            PolarKind::Table { samples } => table(samples, alpha),
         }
+    }
+
+    /// Calls `run` with this polar's look-up as a closure of its own type, so that a loop over
+    /// many strips is compiled once per kind of airfoil with the look-up inlined.
+    #[inline]
+    pub(crate) fn with_lookup<R>(&self, run: impl LookupUser<R>) -> R {
+        match &self.kind {
+            PolarKind::Thin { lift_slope, drag } => {
+                let (a, d) = (*lift_slope, *drag);
+                run.run(move |alpha| thin(a, d, alpha))
+            }
+            PolarKind::Table { samples } => run.run(move |alpha| table(samples, alpha)),
+        }
+    }
+}
+
+/// Code generic over a polar's look-up (see [`Polar::with_lookup`]).
+pub(crate) trait LookupUser<R> {
+    /// Runs with `lookup`, the coefficients at an angle of attack (rad).
+    fn run(self, lookup: impl Fn(f64) -> Coefficients) -> R;
+}
+
+/// The thin airfoil of lift slope `lift_slope` (1/rad) and drag `drag` at `alpha` (rad).
+#[inline]
+fn thin(lift_slope: f64, drag: f64, alpha: f64) -> Coefficients {
+    let a = (alpha + FRAC_PI_2).rem_euclid(PI) - FRAC_PI_2;
+    Coefficients {
+        lift: lift_slope * a,
+        drag,
+        moment: 0.0,
+    }
+}
+
+/// Linear interpolation in `samples` (every [`GRID_DEG`] from −180°) at `alpha` (rad).
+#[inline]
+fn table(samples: &[[f64; 3]], alpha: f64) -> Coefficients {
+    // α from atan2 plus a pitch lies within a turn of [−π, π): wrap by adding or subtracting
+    // turns (no division on the common path).
+    let mut a = alpha;
+    if !(-PI..PI).contains(&a) {
+        a = wrap(a);
+    }
+    let x = (a + PI) * (1.0 / GRID_DEG.to_radians());
+    let i = (x as usize).min(samples.len() - 2);
+    let s = x - i as f64;
+    let (c0, c1) = (&samples[i], &samples[i + 1]);
+    Coefficients {
+        lift: c0[0] + s * (c1[0] - c0[0]),
+        drag: c0[1] + s * (c1[1] - c0[1]),
+        moment: c0[2] + s * (c1[2] - c0[2]),
     }
 }

@@ -25,6 +25,7 @@
 //! | R, A = πR² | rotor radius, disc area | m, m² |
 
 mod airfoil;
+pub(crate) mod angle;
 mod element;
 mod inflow;
 mod momentum;

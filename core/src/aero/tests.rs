@@ -288,3 +288,58 @@ fn pitt_peters_moments_drive_their_gradients() {
         assert!(rate.mean.is_finite() && rate.lateral.is_finite() && rate.longitudinal.is_finite());
     }
 }
+
+/// The branch-free arc tangent of the strip loop agrees with the standard library's to a few
+/// units in the last place over every octant, at the reduction's boundaries, on the axes and
+/// signed zeros, and for tiny and huge ratios.
+#[test]
+fn strip_arc_tangent_matches_the_standard_library() {
+    let mut values = vec![
+        0.0,
+        -0.0,
+        1.0,
+        -1.0,
+        1e-300,
+        -1e-300,
+        1e300,
+        -1e300,
+        5e-324,
+        -5e-324,
+        f64::MAX,
+        -f64::MAX,
+    ];
+    for t in [
+        0.198_912_367_379_658,
+        0.414_213_562_373_095,
+        0.668_178_637_919_299,
+    ] {
+        for d in [-1e-15, 0.0, 1e-15] {
+            values.push(t + d);
+            values.push(1.0 / (t + d));
+        }
+    }
+    // A deterministic spread over 16 decades and both signs.
+    let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+    for _ in 0..20_000 {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        let unit = (seed >> 11) as f64 / (1u64 << 53) as f64;
+        let sign = if seed & 1 == 0 { 1.0 } else { -1.0 };
+        values.push(sign * 10f64.powf(16.0 * unit - 8.0));
+    }
+    let mut worst: f64 = 0.0;
+    for (k, &y) in values.iter().enumerate() {
+        for &x in values.iter().skip(k % 97).step_by(97) {
+            let (got, want) = (angle::atan2(y, x), y.atan2(x));
+            assert_eq!(
+                got.is_sign_negative(),
+                want.is_sign_negative(),
+                "sign at ({y}, {x})"
+            );
+            let err = (got - want).abs() / want.abs().max(f64::MIN_POSITIVE);
+            worst = worst.max(err);
+        }
+    }
+    assert!(worst < 4.0 * f64::EPSILON, "worst relative error {worst:e}");
+}

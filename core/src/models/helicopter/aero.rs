@@ -103,25 +103,27 @@ pub(crate) fn rotor_loads(
     let mut power = 0.0;
     let mut first_moment = Vector3::zeros();
     for (k, b) in r.blades.iter().enumerate() {
-        // Blade axes: rotation blade → world, origin velocity and angular velocity in blade axes.
-        let r_cp = b.to_blade.rot_child_to_parent();
-        let r_bw = data.body_rotation(b.body) * r_cp;
+        // Blade axes: the rotations body → blade and world → body, the origin's velocity and the
+        // angular velocity in blade axes (matrix–vector products only).
+        let to_blade = &b.to_blade.rot;
+        let world_to_body = &data.body_transform(b.body).rot;
         let vel = data.body_velocity(b.body);
-        let w_bl = r_cp.tr_mul(&vel.ang);
-        let v0_bl = r_cp.tr_mul(&vel.point_velocity(&b.to_blade.trans));
-        let shaft_bl = r_bw.tr_mul(&shaft);
+        let w_bl = to_blade * vel.ang;
+        let v0_bl = to_blade * vel.point_velocity(&b.to_blade.trans);
+        let shaft_bl = to_blade * (world_to_body * shaft);
         // With Pitt–Peters the induced velocity along the blade is v₀ + G·p_o/R at the origin,
         // growing by G·x̂/R per metre of span; that growth enters the strips as a rotation would.
         let (mut v_origin, mut w_strips, mut place) = (v_mean, w_bl, None);
         if let Some((.., g)) = gradient {
             let origin = data.point_position(b.body, b.to_blade.trans) - hub_pos;
-            let span = r_bw.column(0).into_owned();
+            // The span axis x̂ of the blade in world axes.
+            let span = world_to_body.tr_mul(&to_blade.row(0).transpose());
             v_origin += g.dot(&origin) / a.radius;
             let slope = -shaft_bl * (g.dot(&span) / a.radius);
             w_strips = Vector3::new(w_bl.x, w_bl.y + slope.z, w_bl.z - slope.y);
             place = Some((origin, span));
         }
-        let air_bl = r_bw.tr_mul(&wind) - shaft_bl * v_origin;
+        let air_bl = to_blade * (world_to_body * wind) - shaft_bl * v_origin;
         let load = blade_load(
             &a.polar,
             rho,
@@ -143,8 +145,8 @@ pub(crate) fn rotor_loads(
             first_moment += origin * blade_thrust + span * span_moment;
         }
         // Into the body frame: force R f, moment R m + t × R f about the body origin.
-        let f_body = r_cp * force;
-        let m_body = r_cp * moment + b.to_blade.trans.cross(&f_body);
+        let f_body = to_blade.tr_mul(&force);
+        let m_body = to_blade.tr_mul(&moment) + b.to_blade.trans.cross(&f_body);
         data.add_body_wrench(b.body, ForceVec::new(m_body, f_body));
     }
     let hub_v = data.point_velocity(hub, Vector3::zeros());
