@@ -206,6 +206,74 @@ fn flap_damping_matches_the_lock_number() {
     );
 }
 
+/// The fan (Campbell) diagram of three such blades hinged at the shaft in still air: at every
+/// rotor speed each flap root carries the aerodynamic damping σ = −c_β(Ω)/(2I_β), growing in
+/// proportion to Ω (Lock's −γΩ/16 with the midpoint sum's factor), at the damped frequency
+/// ω_d = √(Ω² − σ²) of a blade whose centrifugal stiffness is I_βΩ² (hinge on the shaft); in the
+/// fixed frame the collective root stays at ω_d and the two cyclic ones move to ω_d ± Ω with the
+/// same damping (the hovering rotor is isotropic, so multi-blade coordinates decouple it exactly).
+#[test]
+fn campbell_in_air_carries_the_lock_damping_at_every_speed() {
+    let stations = 50;
+    let s = aero_rotor(
+        3,
+        20.0,
+        "free",
+        0.0,
+        &format!("drag = 0.0\nstations = {stations}\ninflow = \"none\""),
+        "",
+    );
+    let omegas = [20.0, 30.0, 40.0];
+    let data = crate::analysis::campbell(&s, &omegas, OperatingPoint::Initial).expect("campbell");
+    assert_eq!(data.rotating.len(), omegas.len());
+    assert_eq!(data.fixed.len(), omegas.len());
+    let i_beta = 62.5 + 30.0 * 2.5 * 2.5;
+    let midpoint = 1.0 - 1.0 / (2.0 * (stations * stations) as f64);
+    for (rot, fixed) in data.rotating.iter().zip(&data.fixed) {
+        let omega = rot.omega;
+        let sigma =
+            -0.5 * RHO * SLOPE * CHORD * omega * LENGTH.powi(4) / 4.0 * midpoint / (2.0 * i_beta);
+        let wd = (omega * omega - sigma * sigma).sqrt();
+        let flap = |p: &crate::analysis::LocusPoint| -> Vec<(f64, f64)> {
+            let mut v: Vec<(f64, f64)> = p
+                .modes
+                .iter()
+                .filter(|m| m.label.contains("flap") && m.im > 0.0)
+                .map(|m| (m.re, m.im))
+                .collect();
+            v.sort_by(|a, b| a.1.total_cmp(&b.1));
+            v
+        };
+        let close = |got: f64, want: f64| (got - want).abs() < 1e-6 * want.abs();
+        let r = flap(rot);
+        assert_eq!(
+            r.len(),
+            3,
+            "three flap roots in the rotating frame at Ω = {omega}: {r:?}"
+        );
+        for (re, im) in &r {
+            assert!(
+                close(*re, sigma) && close(*im, wd),
+                "Ω = {omega}: rotating flap root {re} ± {im}i, closed form {sigma} ± {wd}i"
+            );
+        }
+        let f = flap(fixed);
+        let want = [wd - omega, wd, wd + omega];
+        assert_eq!(
+            f.len(),
+            3,
+            "three flap roots in the fixed frame at Ω = {omega}: {f:?}"
+        );
+        for ((re, im), w) in f.iter().zip(want) {
+            assert!(
+                close(*re, sigma) && (im - w.abs()).abs() < 1e-6 * omega,
+                "Ω = {omega}: fixed-frame flap root {re} ± {im}i, closed form {sigma} ± {}i",
+                w.abs()
+            );
+        }
+    }
+}
+
 /// Lock number γ = ρacR⁴/I_β of [`aero_rotor`]'s blade hinged at the shaft.
 fn lock_number() -> f64 {
     let i_beta = 62.5 + 30.0 * 2.5 * 2.5;
