@@ -1,6 +1,6 @@
-//! `rotorlab floquet`: Floquet analysis of a scenario over one rotor revolution (monodromy by
-//! the fourth-order Magnus integrator along the relative equilibrium): multipliers, exponents
-//! with the frequency resolved modulo Ω, and the stability verdict.
+//! `rotorlab floquet`: Floquet analysis of a scenario over its period (one rotor revolution, or
+//! the common period of two rotors), along the relative equilibrium or the settled orbit:
+//! multipliers, exponents with the frequency resolved modulo 2π/T, and the stability verdict.
 
 use super::args::ScenarioArgs;
 use clap::Args;
@@ -28,8 +28,13 @@ pub fn run(args: &FloquetArgs) -> Result<(), String> {
         );
         return Ok(());
     }
+    let revs = match fl.revolutions {
+        0 => String::new(),
+        1 => "one revolution, ".to_string(),
+        k => format!("{k} main-rotor revolutions, "),
+    };
     out!(
-        "period {:.6} s (Ω = {:.4} rad/s), verdict {:?}, max |μ| = {:.6}, max re = {:.5} 1/s, frequencies: {}",
+        "period {:.6} s ({revs}2π/T = {:.4} rad/s), verdict {:?}, max |μ| = {:.6}, max re = {:.5} 1/s, frequencies: {}",
         fl.period,
         fl.omega,
         fl.verdict,
@@ -65,9 +70,9 @@ pub fn run(args: &FloquetArgs) -> Result<(), String> {
             m.harmonic_share,
             md.label,
             if m.ambiguous {
-                " (frequency ambiguous modulo Ω)"
+                format!(" (frequency ambiguous modulo {:.4} rad/s)", fl.omega)
             } else {
-                ""
+                String::new()
             }
         );
     }

@@ -22,6 +22,7 @@ use super::{
 };
 use super::{linearize::check_state, modes::mode_names, state_jacobian};
 use crate::integrate::Rk4;
+use crate::models::DofRole;
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{PI, TAU};
@@ -79,6 +80,12 @@ pub struct FloquetMode {
     /// it): reported, and left out of the verdict and of the largest multiplier.
     #[serde(default)]
     pub along_orbit: bool,
+    /// With two rotors or more under speed loops, the phase of one against the others
+    /// (multiplier 1, led by a hub rotation): every shift of it is another periodic orbit, so it
+    /// is neutral by construction: reported, and left out of the verdict as
+    /// [`along_orbit`](Self::along_orbit) is.
+    #[serde(default)]
+    pub rotor_phase: bool,
     /// The exponent with the resolved imaginary part, as a mode (re, im, freq, ζ, label).
     #[serde(flatten)]
     pub mode: Mode,
@@ -106,6 +113,11 @@ pub struct FloquetResult {
     pub period: f64,
     /// Fundamental frequency Ω = 2π/T, rad/s.
     pub omega: f64,
+    /// Revolutions of the analysed rotor in one period (several when a second rotor's speed is
+    /// not a whole multiple of the first's: a tail rotor geared 5.25:1 repeats after 4); 0 when
+    /// no rotor sets the period.
+    #[serde(default)]
+    pub revolutions: usize,
     /// Monodromy matrix Φ(T) in the tangent space.
     #[serde(with = "rows")]
     pub monodromy: DMatrix<f64>,
@@ -284,6 +296,7 @@ fn analyze<S: Linearizable + ?Sized>(
         .mbc_rotor
         .and_then(|r| sys.rotor_speed(&x0, r))
         .unwrap_or(big_omega);
+    let several_rotors = dofs.iter().filter(|d| d.role == DofRole::Drive).count() >= 2;
     let mut modes = Vec::with_capacity(n);
     let mut w = vec![C64::new(0.0, 0.0); n];
     let mut p_s: Vec<Vec<C64>> = vec![vec![C64::new(0.0, 0.0); n]; m];
@@ -343,12 +356,19 @@ fn analyze<S: Linearizable + ?Sized>(
             mode.blade_share = names.blade_share;
         }
         let along_orbit = orbit == Some(k);
+        let rotor_phase = !along_orbit
+            && several_rotors
+            && mode.role == DofRole::Drive
+            && (mu - C64::new(1.0, 0.0)).norm() < 1e-3;
         if along_orbit {
             mode.label =
                 "phase along the orbit (the rotor's azimuth): neutral by construction".to_string();
+        } else if rotor_phase {
+            mode.label = "the rotors' azimuths (a shift along the orbit, or of one rotor against the other): neutral by construction".to_string();
         }
         modes.push(FloquetMode {
             along_orbit,
+            rotor_phase,
             mode,
             multiplier_re: mu.re,
             multiplier_im: mu.im,
@@ -365,8 +385,9 @@ fn analyze<S: Linearizable + ?Sized>(
             .total_cmp(&b.mode.freq_rad_s)
             .then(a.mode.re.total_cmp(&b.mode.re))
     });
-    // The trivial multiplier of an autonomous orbit says nothing about stability.
-    let judged = || modes.iter().filter(|m| !m.along_orbit);
+    // The trivial multiplier of an autonomous orbit, and the free phase between rotors, say
+    // nothing about stability.
+    let judged = || modes.iter().filter(|m| !m.along_orbit && !m.rotor_phase);
     let max_multiplier = judged().map(|m| m.multiplier_abs).fold(0.0, f64::max);
     let max_re = judged()
         .map(|m| m.mode.re)
@@ -378,9 +399,14 @@ fn analyze<S: Linearizable + ?Sized>(
     } else {
         Verdict::Stable
     };
+    let revolutions = opts
+        .mbc_rotor
+        .and_then(|r| sys.rotor_speed(&x0, r))
+        .map_or(0, |w| (opts.period * w.abs() / TAU).round() as usize);
     Ok(FloquetResult {
         period: opts.period,
         omega: big_omega,
+        revolutions,
         monodromy,
         modes,
         max_multiplier,

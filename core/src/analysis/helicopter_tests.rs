@@ -668,3 +668,52 @@ fn dofs_and_modes_carry_typed_roles() {
         assert_eq!(m.role, d.role, "{}: led by {lead}", m.label);
     }
 }
+
+/// The seed helicopter in air turns a two-bladed tail rotor at 5.25 = 21/4 times the main rotor's
+/// speed, so the whole system repeats only after 4 main-rotor revolutions: the Floquet analysis
+/// runs over that common period, and the two rotors' azimuths (one along the orbit, one of a
+/// rotor against the other: speed loops hold no phase) are the only neutral multipliers, left
+/// out of the verdict.
+#[test]
+fn seed_in_air_floquet_runs_over_the_common_period_of_both_rotors() {
+    let s = Scenario::preset("seed-in-air").unwrap();
+    let h = s.helicopter().unwrap();
+    assert_eq!(h.tail_rotor.gearing, 5.25);
+    let omega = h.rotor.speed.omega_set;
+    let fl = scenario_floquet(&s).unwrap();
+    assert_eq!(fl.revolutions, 4);
+    assert!((fl.period - 4.0 * std::f64::consts::TAU / omega).abs() < 1e-9 * fl.period);
+    let neutral: Vec<_> = fl
+        .modes
+        .iter()
+        .filter(|m| m.along_orbit || m.rotor_phase)
+        .collect();
+    assert_eq!(neutral.len(), 2, "the two rotors' azimuths");
+    for m in &neutral {
+        assert!((m.multiplier_abs - 1.0).abs() < 1e-3, "{}", m.mode.label);
+    }
+    assert_eq!(fl.verdict, Verdict::Stable);
+    assert!(fl.max_multiplier < 1.0 - 1e-3);
+}
+
+/// The common period of rotors at whole and at fractional speed ratios, and none for an
+/// irrational ratio.
+#[test]
+fn rotors_share_a_period_after_the_denominator_of_their_speed_ratio() {
+    let omega = 40.0;
+    for (ratios, want) in [
+        (vec![], 1),
+        (vec![2.0], 1),
+        (vec![5.25], 4),
+        (vec![7.0 / 3.0], 3),
+        (vec![1.5, 5.25], 4),
+        (vec![-0.5], 2),
+    ] {
+        let got =
+            super::studies::common_revolutions(omega, ratios.iter().map(|r| r * omega)).unwrap();
+        assert_eq!(got, want, "speed ratios {ratios:?}");
+    }
+    let err = super::studies::common_revolutions(omega, [std::f64::consts::PI * omega].into_iter())
+        .unwrap_err();
+    assert!(err.to_string().contains("3.141593"), "{err}");
+}

@@ -511,7 +511,6 @@ pub fn scenario_floquet(s: &Scenario) -> Result<FloquetResult, AnalysisError> {
             range: "nonzero rad/s".into(),
         });
     }
-    let period = TAU / omega.abs();
     let nq = heli.model().nq();
     let hubs: Vec<(usize, f64)> = [RotorKind::Main, RotorKind::Tail]
         .into_iter()
@@ -521,6 +520,10 @@ pub fn scenario_floquet(s: &Scenario) -> Result<FloquetResult, AnalysisError> {
             Some((q, op.state[nq + v]))
         })
         .collect();
+    // The system repeats when every rotor has made whole turns: a tail rotor geared 5.25:1
+    // after 4 main-rotor revolutions.
+    let revs = common_revolutions(omega, hubs.iter().skip(1).map(|&(_, w)| w))?;
+    let period = revs as f64 * TAU / omega.abs();
     let (x_eq, t0) = (op.state.clone(), op.time);
     let relative = |t: f64, x: &mut [f64]| {
         x.copy_from_slice(&x_eq);
@@ -533,23 +536,56 @@ pub fn scenario_floquet(s: &Scenario) -> Result<FloquetResult, AnalysisError> {
     // the linearization about it stays accurate to the unbalance's square. In air a relative
     // equilibrium that does not hold means forward flight, and the orbit is settled for.
     let in_air = s.helicopter().is_some_and(|h| h.rotor.aero.enabled);
-    if equilibrium && (!in_air || relative_equilibrium_holds(&mut **heli, t0, period, &relative)?) {
+    let revolution = TAU / omega.abs();
+    if equilibrium
+        && (!in_air || relative_equilibrium_holds(&mut **heli, t0, revolution, &relative)?)
+    {
         let opts = FloquetOptions {
-            steps: 256,
+            steps: 256 * revs,
             ..FloquetOptions::new(period)
         };
         return floquet_magnus(&mut **heli, t0, relative, &opts);
     }
     let opts = FloquetOptions {
-        steps: 512,
+        steps: 512 * revs,
         ..FloquetOptions::new(period)
     };
-    let (t1, x1) = settle_orbit(&mut **heli, t0, &x_eq, period, opts.steps)?;
+    let periods = (
+        ORBIT_SETTLE_REVS.div_ceil(revs),
+        ORBIT_SETTLE_MAX_REVS.div_ceil(revs),
+    );
+    let (t1, x1) = settle_orbit(&mut **heli, t0, &x_eq, period, periods, opts.steps)?;
     floquet(&mut **heli, t1, &x1, &opts)
 }
 
-/// Revolutions a forward-flight run settles for before its Floquet analysis.
+/// Main-rotor revolutions a forward-flight run settles for at least before its Floquet analysis
+/// (rounded up to whole common periods).
 pub const ORBIT_SETTLE_REVS: usize = 40;
+/// Main-rotor revolutions it may settle for at most, waiting for the orbit to repeat itself.
+pub const ORBIT_SETTLE_MAX_REVS: usize = 400;
+
+/// Most main-rotor revolutions a common period of the rotors may span.
+pub const MAX_COMMON_REVS: usize = 12;
+
+/// The fewest main-rotor revolutions k (1 ..= [`MAX_COMMON_REVS`]) after which every other rotor
+/// of speed in `others` (rad/s) has turned a whole number of times too, for a main rotor at
+/// `omega` (rad/s): the period of the system is k·2π/Ω. Speed ratios are taken to 1e-9.
+pub(crate) fn common_revolutions(
+    omega: f64,
+    others: impl Iterator<Item = f64>,
+) -> Result<usize, AnalysisError> {
+    let ratios: Vec<f64> = others.map(|w| (w / omega).abs()).collect();
+    let whole = |x: f64| (x - x.round()).abs() <= 1e-9 * x.max(1.0);
+    (1..=MAX_COMMON_REVS)
+        .find(|&k| ratios.iter().all(|&r| whole(k as f64 * r)))
+        .ok_or_else(|| {
+            let list: Vec<String> = ratios.iter().map(|r| format!("{r:.6}")).collect();
+            AnalysisError::Unsupported(format!(
+                "the rotors turn at {} times the main rotor's speed, which repeats only after more than {MAX_COMMON_REVS} main-rotor revolutions (or never): the system has no period short enough for a Floquet analysis",
+                list.join(", ")
+            ))
+        })
+}
 
 /// Whether the relative equilibrium `relative(t, x)` solves the dynamics: the rates at a quarter
 /// of a revolution later are those at t0 (every acceleration and controller rate zero, the hub
@@ -575,14 +611,17 @@ fn relative_equilibrium_holds<S: Linearizable + ?Sized>(
     Ok(diff <= 1e-7 * scale)
 }
 
-/// Runs `sys` from (t0, x0) for [`ORBIT_SETTLE_REVS`] revolutions of `period` at `steps` RK4
-/// steps each and checks that the last revolution repeats itself (every tangent component but
-/// the hub angles' within 1e-6 of its scale). Returns the time and state on the orbit.
+/// Runs `sys` from (t0, x0) for at least `periods` periods of `period` s at `steps` RK4 steps
+/// each, and on, up to `max_periods`, until a period repeats itself (every tangent component but
+/// the hub angles' within 1e-6 of its scale: slow loops such as a position hold's integrator take
+/// longer to settle than the rotor). Returns the time and state on the orbit, or says which
+/// component still drifts.
 fn settle_orbit<S: Linearizable + ?Sized>(
     sys: &mut S,
     t0: f64,
     x0: &[f64],
     period: f64,
+    (periods, max_periods): (usize, usize),
     steps: usize,
 ) -> Result<(f64, Vec<f64>), AnalysisError> {
     let h = period / steps as f64;
@@ -590,40 +629,58 @@ fn settle_orbit<S: Linearizable + ?Sized>(
     let mut x = x0.to_vec();
     let mut t = t0;
     let mut last = x.clone();
-    for _ in 0..ORBIT_SETTLE_REVS {
+    let n = sys.tangent_len();
+    let mut d = vec![0.0; n];
+    let dofs = sys.dofs();
+    let mut worst = (f64::NAN, 0usize);
+    for done in 1..=max_periods.max(periods) {
         last.clone_from(&x);
         for _ in 0..steps {
             rk.step(sys, t, &mut x, h)?;
             t += h;
         }
-    }
-    let n = sys.tangent_len();
-    let mut d = vec![0.0; n];
-    sys.local_difference(&last, &x, &mut d);
-    let dofs = sys.dofs();
-    let mut worst = (0.0_f64, 0usize);
-    for (j, dj) in d.iter().enumerate() {
-        // A hub angle advances by a full turn each revolution: that is the orbit, not a drift.
-        let is_hub = dofs
-            .iter()
-            .any(|f| f.position == j && f.role == crate::models::DofRole::Drive);
-        let rel = if is_hub {
-            0.0
-        } else {
-            dj.abs() / sys.tangent_scale(&x, j).max(1.0)
-        };
-        if rel > worst.0 {
-            worst = (rel, j);
+        if done < periods {
+            continue;
+        }
+        sys.local_difference(&last, &x, &mut d);
+        worst = (0.0, 0);
+        for (j, dj) in d.iter().enumerate() {
+            // A hub angle advances by whole turns each period: that is the orbit, not a drift.
+            let is_hub = dofs
+                .iter()
+                .any(|f| f.position == j && f.role == crate::models::DofRole::Drive);
+            let rel = if is_hub {
+                0.0
+            } else {
+                dj.abs() / sys.tangent_scale(&x, j).max(1.0)
+            };
+            if rel.is_nan() || rel > worst.0 {
+                worst = (rel, j);
+            }
+        }
+        if worst.0 <= 1e-6 {
+            return Ok((t, x));
         }
     }
-    if worst.0.is_nan() || worst.0 > 1e-6 {
-        return Err(AnalysisError::Unsupported(format!(
-            "the response did not settle into a periodic orbit in {ORBIT_SETTLE_REVS} revolutions ({} still changes by {:.1e} per revolution), so there is no Floquet verdict: an unstable or lightly damped mode, or a second rotor whose speed is not a whole multiple of the main rotor's",
-            sys.tangent_name(worst.1),
-            worst.0
-        )));
-    }
-    Ok((t, x))
+    // The DOF's own label ("tail blade 1 flap rate"), as the mode tables name it.
+    let j = worst.1;
+    let name = dofs
+        .iter()
+        .find_map(|f| {
+            if f.position == j {
+                Some(f.label.clone())
+            } else if f.rate == Some(j) {
+                Some(format!("{} rate", f.label))
+            } else {
+                None
+            }
+        })
+        .unwrap_or_else(|| sys.tangent_name(j));
+    Err(AnalysisError::Unsupported(format!(
+        "the response did not settle into a periodic orbit in {:.0} s (the {name} still changes by {:.1e} per period of {period:.4} s), so there is no Floquet verdict: an unstable or lightly damped mode",
+        max_periods.max(periods) as f64 * period,
+        worst.0
+    )))
 }
 
 /// Whether a mode belongs to the drive train or a controller (its leading DOF's role): the slow
