@@ -412,3 +412,29 @@ fn typed_waypoints_become_the_mission() {
 
 /// The label of the mission's waypoint field.
 const WAYPOINTS: &str = "Waypoints x, y, z (m), ';' between points:";
+
+/// The inflow picker of a rotor in air switches the model: Pitt–Peters brings its gradient
+/// states (and their channels), the scenario and the link carry the choice, and the run starts
+/// again from t = 0.
+#[test]
+fn inflow_picker_switches_the_rotor_to_pitt_peters() {
+    let mut h = harness("lesson=forward-flapping&speed=max");
+    h.run_steps(20);
+    assert!(h.state().channel("rotor_inflow").is_some());
+    assert!(h.state().channel("rotor_inflow_lat").is_none());
+    h.get_by_label("Inflow").click();
+    h.run_steps(2);
+    h.get_by_label("Pitt–Peters dynamic inflow").click();
+    h.run_steps(1);
+    assert!(h.state().sim_time() < 0.1, "the run started again");
+    h.run_steps(5);
+    assert!(h.state().channel("rotor_inflow_lat").is_some());
+    assert!(h.state().channel("rotor_inflow_long").is_some());
+    assert!(
+        h.state()
+            .url_fragment()
+            .contains("rotor.aero.inflow=pitt_peters"),
+        "{}",
+        h.state().url_fragment()
+    );
+}

@@ -329,6 +329,11 @@ impl RotorLabApp {
         &self.session.preset
     }
 
+    /// The shareable link's fragment (without '#') as of the last frame.
+    pub fn url_fragment(&self) -> &str {
+        &self.last_fragment
+    }
+
     /// The open lesson.
     pub fn lesson(&self) -> Lesson {
         self.session.lesson

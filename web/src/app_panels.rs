@@ -237,6 +237,7 @@ impl RotorLabApp {
             egui::CollapsingHeader::new("Trim")
                 .default_open(self.session.lesson.id() == "forward-flapping")
                 .show(ui, |ui| self.trim_section(ui));
+            self.inflow_picker(ui);
         }
         if self.session.scenario().helicopter().is_some() {
             egui::CollapsingHeader::new("Blades")
@@ -266,6 +267,43 @@ impl RotorLabApp {
         egui::CollapsingHeader::new("Export")
             .default_open(false)
             .show(ui, |ui| self.exports(ui));
+    }
+
+    /// The main rotor's inflow model: none, uniform momentum, or Pitt–Peters' three states.
+    /// Another model has its own states, so the run starts again from t = 0.
+    fn inflow_picker(&mut self, ui: &mut egui::Ui) {
+        use crate::helicopter::panel::INFLOW_MODELS;
+        let Some(h) = self.session.scenario().helicopter() else {
+            return;
+        };
+        let mode = h.rotor.aero.inflow;
+        let mut pick = None;
+        ui.horizontal(|ui| {
+            let name = INFLOW_MODELS
+                .iter()
+                .find(|m| m.0 == mode)
+                .map_or("", |m| m.2);
+            let r = egui::ComboBox::from_label("Inflow")
+                .selected_text(name)
+                .show_ui(ui, |ui| {
+                    for (m, value, label) in INFLOW_MODELS {
+                        if ui.selectable_label(m == mode, label).clicked() && m != mode {
+                            pick = Some(value);
+                        }
+                    }
+                })
+                .response
+                .on_hover_text(
+                    "How the rotor's downwash is found. Uniform: one induced velocity over the disc \
+                     (momentum theory). Pitt–Peters: that mean and its fore–aft and lateral \
+                     gradients, which in forward flight tilt the disc sideways. Another model \
+                     starts the run again from t = 0: each has its own states.",
+                );
+            self.note_widget("inflow", r.rect);
+        });
+        if let Some(value) = pick {
+            self.set_param("rotor.aero.inflow", value);
+        }
     }
 
     /// "Trim now": the target thrust (the rotor's mean thrust over the last half second until

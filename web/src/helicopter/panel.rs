@@ -5,7 +5,20 @@
 //! range). And the per-blade table used to teach unbalance.
 
 use crate::params::{Group, ParamSpec, p};
+use rotorlab::models::helicopter::params::InflowMode;
 use rotorlab::scenario::{HingeMode, Scenario};
+
+/// The main rotor's inflow models in the panel's picker: the mode, its value of
+/// `rotor.aero.inflow`, and the label a student reads.
+pub const INFLOW_MODELS: [(InflowMode, &str, &str); 3] = [
+    (InflowMode::None, "none", "none (free stream only)"),
+    (InflowMode::Uniform, "uniform", "uniform momentum (Glauert)"),
+    (
+        InflowMode::PittPeters,
+        "pitt_peters",
+        "Pitt–Peters dynamic inflow",
+    ),
+];
 
 /// Whether panel key `key` acts on the helicopter of `s`: the air only on rotors with their
 /// aerodynamics on, the cyclic only where it moves something (a free feather hinge or a rotor in
