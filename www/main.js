@@ -39,8 +39,9 @@ async function boot() {
       "", false);
     return;
   }
+  let wasm;
   try {
-    await init();
+    wasm = await init();
   } catch (err) {
     showMessage(
       "RotorLab could not be downloaded",
@@ -54,6 +55,10 @@ async function boot() {
     status: () => JSON.parse(handle.status()),
     hasPanicked: () => handle.has_panicked(),
     panicMessage: () => handle.panic_message(),
+    // The wasm linear memory, bytes (it only grows: flat means no leak), for the soak check.
+    memoryBytes: () => wasm.memory.buffer.byteLength,
+    // Every preset's golden run as this wasm build computes it (the browser test compares it).
+    golden: () => handle.golden(),
   };
   const watch = setInterval(() => {
     if (handle.has_panicked()) {

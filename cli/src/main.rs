@@ -7,6 +7,7 @@ mod npy;
 #[macro_use]
 mod output;
 mod commands;
+mod interrupt;
 
 /// RotorLab: rotorcraft dynamics from the command line.
 #[derive(Parser)]
@@ -87,6 +88,10 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         // The reader of our output went away (`| head`): nothing more to say.
         Err(message) if message == output::STDOUT_CLOSED => ExitCode::SUCCESS,
+        Err(message) if message.starts_with(interrupt::INTERRUPTED) => {
+            eprintln!("{message}");
+            ExitCode::from(130)
+        }
         Err(message) => {
             eprintln!("error: {message}");
             ExitCode::FAILURE

@@ -437,3 +437,58 @@ fn npy_output_holds_the_csv_values_exactly() {
     assert_eq!(values.len(), rows * names.len());
     assert!(values.iter().all(|v| v.is_finite()));
 }
+
+/// Ctrl-C during `simulate --out` stops after a whole row: the command says where it stopped and
+/// exits with 130, and every row of the CSV is whole (the header's column count, every cell a
+/// finite number, the file ending on a newline).
+#[cfg(unix)]
+#[test]
+fn ctrl_c_during_a_run_leaves_only_whole_rows() {
+    use std::time::{Duration, Instant};
+    let dir = std::env::temp_dir().join(format!("rotorlab-sigint-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let csv = dir.join("run.csv");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rotorlab"))
+        .args(["simulate", "seed-spinup", "--duration", "1000", "--out"])
+        .arg(&csv)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("the rotorlab binary runs");
+    // Wait until the run has written well past one buffer of rows.
+    let start = Instant::now();
+    while std::fs::metadata(&csv).map_or(0, |m| m.len()) < 200_000 {
+        assert!(start.elapsed() < Duration::from_secs(120), "no output");
+        assert!(
+            child.try_wait().expect("the run's status").is_none(),
+            "the run ended before it was interrupted"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let kill = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .expect("kill runs");
+    assert!(kill.success());
+    let out = child.wait_with_output().expect("the run ends");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(130), "{err}");
+    assert!(err.contains("interrupted by Ctrl-C at t = "), "{err}");
+    let text = std::fs::read_to_string(&csv).expect("the CSV");
+    assert!(text.ends_with('\n'), "the CSV ends on a whole row");
+    let mut lines = text.lines();
+    let columns = lines.next().expect("a header").split(',').count();
+    let mut rows = 0;
+    for line in lines {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(cells.len(), columns, "row {rows}: {line}");
+        assert!(
+            cells
+                .iter()
+                .all(|c| c.parse::<f64>().is_ok_and(f64::is_finite)),
+            "row {rows}: {line}"
+        );
+        rows += 1;
+    }
+    assert!(rows > 100, "{rows} rows");
+    let _ = std::fs::remove_dir_all(&dir);
+}

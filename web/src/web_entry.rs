@@ -69,6 +69,13 @@ impl WebHandle {
     pub fn status(&self) -> String {
         crate::status::status_json()
     }
+
+    /// Every preset's golden run computed by this wasm build (`rotorlab::models::golden`): the
+    /// browser test compares it with the table the native tests hold to. An error says which
+    /// preset failed.
+    pub fn golden(&self) -> String {
+        rotorlab::models::golden::golden_table().unwrap_or_else(|e| format!("error: {e}"))
+    }
 }
 
 /// Offers `bytes` to the user as a download named `name`.

@@ -249,7 +249,20 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     };
     write_row(&mut sim, &mut csv).map_err(RowError::into_message)?;
     let mut failure = None;
+    let interrupt = crate::interrupt::Interrupt::install();
     for k in 1..=steps {
+        if interrupt.requested() {
+            let output = match &args.out {
+                Some(p) => p.display().to_string(),
+                None => "the output".to_string(),
+            };
+            failure = Some(format!(
+                "{} at t = {:.4} s: {output} holds the whole rows up to there",
+                crate::interrupt::INTERRUPTED,
+                sim.time()
+            ));
+            break;
+        }
         if let Err(e) = sim.step() {
             failure = Some(with_cause(
                 &sim,

@@ -1,0 +1,45 @@
+//! The golden runs natively: every preset's channels after a short run against the stored table
+//! `core/tests/golden/runs.txt`, which the browser test holds the page's wasm build to as well
+//! (see `rotorlab::models::golden`). After a change that moves the physics on purpose, rewrite
+//! the table with `UPDATE_GOLDEN=1 cargo test -p rotorlab-core --test golden` and say why in the
+//! commit.
+
+use rotorlab::models::golden::{compare, golden_table};
+
+const TABLE: &str = include_str!("golden/runs.txt");
+
+#[test]
+fn every_preset_reproduces_its_golden_run() {
+    let got = golden_table().expect("every preset runs");
+    if std::env::var_os("UPDATE_GOLDEN").is_some() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/runs.txt");
+        let header = "# Every preset's channels after rotorlab::models::golden::GOLDEN_STEPS steps \
+                      (PRESET CHANNEL VALUE). Rewritten by UPDATE_GOLDEN=1 cargo test -p \
+                      rotorlab-core --test golden.\n";
+        std::fs::write(path, format!("{header}{got}")).expect("the golden table is written");
+        return;
+    }
+    let report = compare(TABLE, &got).expect("both tables parse");
+    assert!(report.values > 500, "{} values compared", report.values);
+    assert!(
+        report.failures.is_empty(),
+        "{} of {} values differ from the golden table:\n{}",
+        report.failures.len(),
+        report.values,
+        report.failures.join("\n")
+    );
+}
+
+/// The comparison itself: a value off by more than the tolerance, a missing line and an extra
+/// one are each reported; rounding noise is not.
+#[test]
+fn the_comparison_catches_a_changed_value_and_a_missing_line() {
+    let golden = "a x 1.0\na y 2.0\na z 0.0\n";
+    let noisy = "a x 1.0000000000001\na y 2.0\na z 1e-15\n";
+    let r = compare(golden, noisy).unwrap();
+    assert!(r.failures.is_empty(), "{:?}", r.failures);
+    assert_eq!((r.values, r.identical), (3, 1));
+    let changed = "a x 1.001\na z 0.0\na w 3.0\n";
+    let r = compare(golden, changed).unwrap();
+    assert_eq!(r.failures.len(), 3, "{:?}", r.failures);
+}
