@@ -14,7 +14,7 @@ fn every_preset_reproduces_its_golden_run() {
     if std::env::var_os("UPDATE_GOLDEN").is_some() {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/runs.txt");
         let header = "# Every preset's channels after rotorlab::models::golden::GOLDEN_STEPS steps \
-                      (PRESET CHANNEL VALUE). Rewritten by UPDATE_GOLDEN=1 cargo test -p \
+                      (PRESET CHANNEL UNIT VALUE). Rewritten by UPDATE_GOLDEN=1 cargo test -p \
                       rotorlab-core --test golden.\n";
         std::fs::write(path, format!("{header}{got}")).expect("the golden table is written");
         return;
@@ -30,16 +30,18 @@ fn every_preset_reproduces_its_golden_run() {
     );
 }
 
-/// The comparison itself: a value off by more than the tolerance, a missing line and an extra
-/// one are each reported; rounding noise is not.
+/// The comparison itself: a value off by more than the tolerance, a zero of one unit off by the
+/// noise allowed for another, a missing line and an extra one are each reported; rounding noise
+/// (relative, or of the largest value of the same unit) is not.
 #[test]
 fn the_comparison_catches_a_changed_value_and_a_missing_line() {
-    let golden = "a x 1.0\na y 2.0\na z 0.0\n";
-    let noisy = "a x 1.0000000000001\na y 2.0\na z 1e-15\n";
+    // z is zero up to the noise of x, of the same unit; v is of another unit.
+    let golden = "a x N 1000.0\na y N 2.0\na z N 0.0\na v rad 0.0\n";
+    let noisy = "a x N 1000.0000000001\na y N 2.0\na z N 1e-10\na v rad 0.0\n";
     let r = compare(golden, noisy).unwrap();
     assert!(r.failures.is_empty(), "{:?}", r.failures);
-    assert_eq!((r.values, r.identical), (3, 1));
-    let changed = "a x 1.001\na z 0.0\na w 3.0\n";
+    assert_eq!((r.values, r.identical), (4, 2));
+    let changed = "a x N 1000.001\na z N 0.0\na v rad 1e-10\na w N 3.0\n";
     let r = compare(golden, changed).unwrap();
-    assert_eq!(r.failures.len(), 3, "{:?}", r.failures);
+    assert_eq!(r.failures.len(), 4, "{:?}", r.failures);
 }

@@ -528,28 +528,31 @@ async function testPhone(base) {
 // The page's wasm build against the golden runs the native tests hold to
 // (core/tests/golden/runs.txt, see rotorlab::models::golden): every preset's channels after a
 // short run, within the same tolerance; reports how many values are bit-identical.
-const GOLDEN_RELATIVE = 1e-9, GOLDEN_ABSOLUTE = 1e-12;
+const GOLDEN_RELATIVE = 1e-9, GOLDEN_FLOOR = 1e-12;
 async function testGolden(base, figures) {
   console.log("\n# golden runs (wasm against native)");
   const { context } = await launch(BACKENDS[0].flags);
   try {
     const { page } = await openLesson(context, base, "lesson=spinup");
     const got = await page.evaluate(() => window.rotorlab.golden());
+    // "PRESET CHANNEL UNIT VALUE" lines → key "PRESET CHANNEL" → { unit: "PRESET UNIT", value }.
     const parse = (text) => new Map(text.split("\n").filter((l) => l.trim() && !l.startsWith("#")).map((l) => {
-      const i = l.lastIndexOf(" ");
-      return [l.slice(0, i), Number(l.slice(i + 1))];
+      const [preset, channel, unit, value] = l.trim().split(/\s+/);
+      return [`${preset} ${channel}`, { unit: `${preset} ${unit}`, value: Number(value) }];
     }));
     const golden = parse(fs.readFileSync(path.resolve(here, "../../core/tests/golden/runs.txt"), "utf8"));
     const mine = parse(got);
+    const largest = new Map();
+    for (const { unit, value } of golden.values()) largest.set(unit, Math.max(largest.get(unit) || 0, Math.abs(value)));
     let identical = 0, worst = [0, ""];
     const bad = [];
-    for (const [key, w] of golden) {
-      const g = mine.get(key);
+    for (const [key, { unit, value: w }] of golden) {
+      const g = mine.get(key)?.value;
       if (g === undefined) { bad.push(`${key}: missing`); continue; }
       if (Object.is(g, w)) { identical++; continue; }
       const diff = Math.abs(g - w), rel = diff / Math.max(Math.abs(g), Math.abs(w), Number.MIN_VALUE);
       if (rel > worst[0]) worst = [rel, key];
-      if (!(diff <= GOLDEN_RELATIVE * Math.max(Math.abs(g), Math.abs(w)) + GOLDEN_ABSOLUTE)) bad.push(`${key}: ${g}, golden ${w}`);
+      if (!(diff <= GOLDEN_RELATIVE * Math.max(Math.abs(g), Math.abs(w)) + GOLDEN_FLOOR * largest.get(unit))) bad.push(`${key}: ${g}, golden ${w}`);
     }
     check(!got.startsWith("error") && golden.size > 500 && mine.size === golden.size && bad.length === 0,
       `golden: ${golden.size} values of every preset's short run agree with native (${identical} bit-identical, largest relative difference ${worst[0].toExponential(1)} at ${worst[1] || "-"})`,

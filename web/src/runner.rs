@@ -180,11 +180,9 @@ impl SimRunner {
             return false;
         }
         if let Err(e) = self.sim.step() {
-            let cause = rotorlab::analysis::step_size_cause(&self.sim)
-                .map(|c| format!(" Likely cause: {c}."))
-                .unwrap_or_default();
+            let message = rotorlab::analysis::stop_message(&self.sim, &e.to_string());
             self.stopped = Some(format!(
-                "The simulation stopped: {e}.{cause} The state shown is the last good one; change a parameter or reset."
+                "The simulation stopped: {message}. The state shown is the last good one; change a parameter or reset."
             ));
             return false;
         }

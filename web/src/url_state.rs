@@ -207,6 +207,67 @@ mod tests {
         );
     }
 
+    /// Bad links found by hand and by the page soak, one fragment per line.
+    const CORPUS: &str = include_str!("../tests/url_corpus.txt");
+
+    /// `fragment` parsed, round-tripped, and its overrides applied to its preset: each is taken
+    /// or refused with an error, none panics.
+    fn exercise(fragment: &str) -> Result<(), String> {
+        let any_preset = |p: &str| rotorlab::scenario::preset_names().any(|n| n == p);
+        let (state, _) = UrlState::parse(fragment, any_preset);
+        let (back, problems) = UrlState::parse(&state.to_fragment(), any_preset);
+        if !problems.is_empty() || back != state {
+            return Err(format!("{fragment:?} does not round-trip: {problems:?}"));
+        }
+        let mut s = rotorlab::scenario::Scenario::preset(&state.preset)
+            .map_err(|e| format!("{fragment:?}: preset {}: {e}", state.preset))?;
+        for (key, value) in &state.overrides {
+            let _ = s.set(key, value);
+        }
+        let _ = s.validate();
+        Ok(())
+    }
+
+    #[test]
+    fn every_corpus_fragment_parses_and_is_taken_or_refused() {
+        let lines: Vec<&str> = CORPUS.lines().filter(|l| !l.is_empty()).collect();
+        assert!(lines.len() >= 20);
+        for f in lines {
+            exercise(f).unwrap();
+        }
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig {
+            cases: 128,
+            rng_seed: proptest::test_runner::RngSeed::Fixed(20_261_221),
+            ..proptest::prelude::ProptestConfig::default()
+        })]
+
+        /// Corpus fragments with text cut out and random text put in never panic and still
+        /// round-trip.
+        #[test]
+        fn mutated_corpus_fragments_never_panic(
+            pick in proptest::prelude::any::<usize>(),
+            at in proptest::prelude::any::<usize>(),
+            cut in 0..20usize,
+            put in "\\PC{0,12}",
+        ) {
+            let lines: Vec<&str> = CORPUS.lines().filter(|l| !l.is_empty()).collect();
+            let mut f = lines[pick % lines.len()].to_owned();
+            let mut a = at % (f.len() + 1);
+            while !f.is_char_boundary(a) {
+                a -= 1;
+            }
+            let mut b = (a + cut).min(f.len());
+            while !f.is_char_boundary(b) {
+                b -= 1;
+            }
+            f.replace_range(a..b.max(a), &put);
+            proptest::prop_assert!(exercise(&f).is_ok(), "{:?}", exercise(&f));
+        }
+    }
+
     proptest::proptest! {
         #![proptest_config(proptest::prelude::ProptestConfig {
             cases: 128,

@@ -351,10 +351,7 @@ impl RowError {
 
 /// `message` about a stopped run, with the step-size cause when the step explains it.
 fn with_cause(sim: &Simulation, message: String) -> String {
-    match rotorlab::analysis::step_size_cause(sim) {
-        Some(cause) => format!("{message}. Likely cause: {cause}"),
-        None => message,
-    }
+    rotorlab::analysis::stop_message(sim, &message)
 }
 
 /// A CSV error in words; a closed pipe (`| head`) is [`crate::output::STDOUT_CLOSED`], which

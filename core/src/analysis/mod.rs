@@ -44,7 +44,7 @@ pub use modes::{
     participation, pattern_name,
 };
 pub use step_limit::{
-    RK4_STABLE_STEP_TIMES_RATE, StepLimit, explain_stop, step_limit, step_size_cause,
+    RK4_STABLE_STEP_TIMES_RATE, StepLimit, explain_stop, step_limit, step_size_cause, stop_message,
 };
 pub use step_response::{SETTLING_BAND, StepError, StepMetrics, step_metrics};
 pub use studies::{

@@ -92,6 +92,33 @@ pub fn step_size_cause(sim: &Simulation) -> Option<String> {
     explain_stop(sim.helicopter()?, sim.dt(), sim.time(), sim.state())
 }
 
+/// The words with which the hinge guard guesses a cause (a spring or damper too weak), which
+/// assume a step small enough for the model: see [`stop_message`].
+pub const GUARD_GUESS: &str = " motion grew without bound: ";
+
+/// The message of a run of `sim` that stopped with `message`, with its cause: where the step
+/// explains the stop, the step leads and the hinge guard's guess of a weak spring or damper
+/// (which would be wrong: with the step too large, any stiffness blows up) is left out; otherwise
+/// the message as it is.
+pub fn stop_message(sim: &Simulation, message: &str) -> String {
+    let Some(cause) = step_size_cause(sim) else {
+        return message.to_owned();
+    };
+    let symptom = match message.find(GUARD_GUESS) {
+        Some(i) => {
+            // From the sentence "The flap motion grew without bound: …" to the end of the guess
+            // (a context note in parentheses after it is kept).
+            let start = message[..i].rfind(". The ").unwrap_or(i);
+            let end = message[i..]
+                .find(" (evaluated")
+                .map_or(message.len(), |j| i + j);
+            format!("{}{}", &message[..start], &message[end..])
+        }
+        None => message.to_owned(),
+    };
+    format!("{symptom}. Cause: {cause}")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -131,5 +158,29 @@ mod tests {
         let msg = lim.explain(0.1).unwrap();
         assert!(msg.contains("too large") && msg.contains("flap"), "{msg}");
         assert_eq!(lim.explain(0.5 * lim.max_step), None);
+    }
+
+    /// A stiff flap spring at a large step: the stop message leads with the step, keeps what
+    /// the run showed, and drops the hinge guard's guess of a weak spring.
+    #[test]
+    fn a_step_too_large_replaces_the_guess_of_a_weak_spring() {
+        let mut s = Scenario::preset("balanced").unwrap();
+        s.set("rotor.flap.stiffness", "1e8").unwrap();
+        s.run.dt = 0.1;
+        s.run.duration = 5.0;
+        let mut sim = Simulation::new(&s).unwrap();
+        let err = loop {
+            if let Err(e) = sim.step() {
+                break e;
+            }
+            assert!(sim.time() < 5.0, "the run did not stop");
+        };
+        let msg = stop_message(&sim, &err.to_string());
+        assert!(
+            msg.contains("Cause: the step run.dt = 0.1 s is too large"),
+            "{msg}"
+        );
+        assert!(msg.contains("flap angle reached"), "{msg}");
+        assert!(!msg.contains("too little flap stiffness"), "{msg}");
     }
 }

@@ -6,8 +6,10 @@
 //! They agree to rounding, not bit for bit: the standard library's `sin`, `cos` and `atan2` come
 //! from the system's C library natively (glibc) and from Rust's port of musl's in wasm, and the
 //! two may differ in the last bit. [`compare`] therefore allows a relative difference of
-//! [`GOLDEN_RELATIVE`] (plus [`GOLDEN_ABSOLUTE`] for values that are zero up to noise) and
-//! reports how many values are bit-identical and the largest difference found.
+//! [`GOLDEN_RELATIVE`], or [`GOLDEN_FLOOR`] of the largest value of the same unit in the same run
+//! (a balanced rotor's hub force is zero up to the rounding of blade forces ten orders of
+//! magnitude larger, and that noise differs between the targets), and reports how many values
+//! are bit-identical and the largest difference found.
 
 use crate::models::Simulation;
 use crate::scenario::{Scenario, preset_names};
@@ -16,32 +18,38 @@ use crate::scenario::{Scenario, preset_names};
 pub const GOLDEN_STEPS: usize = 500;
 /// Relative difference allowed between a value and its golden value.
 pub const GOLDEN_RELATIVE: f64 = 1e-9;
-/// Absolute difference allowed on top (in the channel's SI unit), for values that are zero up to
-/// rounding noise.
-pub const GOLDEN_ABSOLUTE: f64 = 1e-12;
+/// Difference allowed on top, as a share of the largest value of the same unit in the same run:
+/// for values that are zero up to the rounding noise of larger ones.
+pub const GOLDEN_FLOOR: f64 = 1e-12;
 
-/// The table of every preset's golden run: one line `PRESET CHANNEL VALUE` per channel, the
-/// value in shortest round-trip decimals.
+/// The table of every preset's golden run: one line `PRESET CHANNEL UNIT VALUE` per channel,
+/// the value in shortest round-trip decimals.
 pub fn golden_table() -> Result<String, String> {
     let mut out = String::new();
     for name in preset_names() {
         let s = Scenario::preset(name).map_err(|e| format!("preset {name}: {e}"))?;
-        for (channel, value) in golden_run(&s).map_err(|e| format!("preset {name}: {e}"))? {
-            out.push_str(&format!("{name} {channel} {value:?}\n"));
+        for (channel, unit, value) in golden_run(&s).map_err(|e| format!("preset {name}: {e}"))? {
+            out.push_str(&format!("{name} {channel} {unit} {value:?}\n"));
         }
     }
     Ok(out)
 }
 
-/// Every channel of `s` after [`GOLDEN_STEPS`] steps from its start.
-pub fn golden_run(s: &Scenario) -> Result<Vec<(String, f64)>, String> {
+/// Every channel of `s` (name, unit, value) after [`GOLDEN_STEPS`] steps from its start.
+pub fn golden_run(s: &Scenario) -> Result<Vec<(String, &'static str, f64)>, String> {
     let mut sim = Simulation::new(s).map_err(|e| e.to_string())?;
     for _ in 0..GOLDEN_STEPS {
         sim.step().map_err(|e| e.to_string())?;
     }
     let mut values = vec![0.0; sim.channel_names().len()];
     sim.try_sample(&mut values).map_err(|e| e.to_string())?;
-    Ok(sim.channel_names().iter().cloned().zip(values).collect())
+    Ok(sim
+        .channel_names()
+        .iter()
+        .zip(sim.channel_units())
+        .zip(values)
+        .map(|((n, u), v)| (n.clone(), *u, v))
+        .collect())
 }
 
 /// How a table of values compares with the golden one.
@@ -57,31 +65,50 @@ pub struct GoldenReport {
     pub failures: Vec<String>,
 }
 
-/// Parses a table of [`golden_table`]'s form into (key "PRESET CHANNEL", value).
-fn parse(table: &str) -> Result<Vec<(String, f64)>, String> {
+/// One parsed line: "PRESET CHANNEL", "PRESET UNIT", value.
+struct Line {
+    key: String,
+    unit: String,
+    value: f64,
+}
+
+/// Parses a table of [`golden_table`]'s form.
+fn parse(table: &str) -> Result<Vec<Line>, String> {
     table
         .lines()
         .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
         .map(|l| {
-            let (key, value) = l
-                .rsplit_once(' ')
-                .ok_or_else(|| format!("golden line without a value: {l:?}"))?;
-            let v = value
+            let words: Vec<&str> = l.split_whitespace().collect();
+            let [preset, channel, unit, value] = words[..] else {
+                return Err(format!("golden line not PRESET CHANNEL UNIT VALUE: {l:?}"));
+            };
+            let value = value
                 .parse::<f64>()
                 .map_err(|e| format!("golden line {l:?}: {e}"))?;
-            Ok((key.to_owned(), v))
+            Ok(Line {
+                key: format!("{preset} {channel}"),
+                unit: format!("{preset} {unit}"),
+                value,
+            })
         })
         .collect()
 }
 
 /// Compares table `got` with table `golden` (both of [`golden_table`]'s form).
 pub fn compare(golden: &str, got: &str) -> Result<GoldenReport, String> {
+    use std::collections::{HashMap, HashSet};
     let want = parse(golden)?;
     let have = parse(got)?;
-    let lookup: std::collections::HashMap<&str, f64> =
-        have.iter().map(|(k, v)| (k.as_str(), *v)).collect();
+    let lookup: HashMap<&str, f64> = have.iter().map(|l| (l.key.as_str(), l.value)).collect();
+    // The largest golden value of each unit in each run.
+    let mut largest: HashMap<&str, f64> = HashMap::new();
+    for l in &want {
+        let m = largest.entry(l.unit.as_str()).or_insert(0.0);
+        *m = m.max(l.value.abs());
+    }
     let mut report = GoldenReport::default();
-    for (key, w) in &want {
+    for l in &want {
+        let (key, w) = (&l.key, l.value);
         let Some(&g) = lookup.get(key.as_str()) else {
             report.failures.push(format!("{key}: missing"));
             continue;
@@ -97,19 +124,21 @@ pub fn compare(golden: &str, got: &str) -> Result<GoldenReport, String> {
             report.worst = (rel, key.clone());
         }
         // A NaN on either side fails too.
-        let within = diff <= GOLDEN_RELATIVE * w.abs().max(g.abs()) + GOLDEN_ABSOLUTE;
+        let floor = GOLDEN_FLOOR * largest.get(l.unit.as_str()).copied().unwrap_or(0.0);
+        let within = diff <= GOLDEN_RELATIVE * w.abs().max(g.abs()) + floor;
         if !within {
             report.failures.push(format!(
                 "{key}: {g:?}, golden {w:?} (relative difference {rel:.1e})"
             ));
         }
     }
-    let known: std::collections::HashSet<&str> = want.iter().map(|(k, _)| k.as_str()).collect();
-    for (key, _) in &have {
-        if !known.contains(key.as_str()) {
-            report
-                .failures
-                .push(format!("{key}: not in the golden table (regenerate it)"));
+    let known: HashSet<&str> = want.iter().map(|l| l.key.as_str()).collect();
+    for l in &have {
+        if !known.contains(l.key.as_str()) {
+            report.failures.push(format!(
+                "{}: not in the golden table (regenerate it)",
+                l.key
+            ));
         }
     }
     Ok(report)
