@@ -34,7 +34,12 @@ fn corpus() -> Vec<(String, String)> {
     files.sort();
     for p in files {
         let text = std::fs::read_to_string(&p).expect("a corpus file");
-        out.push((p.file_name().unwrap().to_string_lossy().into_owned(), text));
+        let name = p
+            .file_name()
+            .expect("a file name")
+            .to_string_lossy()
+            .into_owned();
+        out.push((name, text));
     }
     out
 }
@@ -141,7 +146,7 @@ fn mutate(text: &str, edits: &[Edit], corpus: &[(String, String)]) -> String {
             Edit::Flip(i, b) => {
                 let k = boundary(&t, *i);
                 if k < t.len() {
-                    let c = t[k..].chars().next().unwrap();
+                    let c = t[k..].chars().next().expect("a char at a boundary");
                     t.replace_range(k..k + c.len_utf8(), &char::from(*b).to_string());
                 }
             }
@@ -198,16 +203,30 @@ fn config() -> ProptestConfig {
     }
 }
 
-proptest! {
-    #![proptest_config(config())]
-
-    #[test]
-    fn mutated_corpus_files_never_panic(pick in any::<usize>(), edits in prop::collection::vec(edit(), 1..6)) {
-        let corpus = corpus();
+/// The mutation pass: no mutated file may break the contract of [`exercise`]. Prints how the
+/// inputs fared (`cargo test … -- --nocapture`): refused by the parser, refused by validation,
+/// not built, stopped in its first steps, or run.
+#[test]
+fn mutated_corpus_files_never_panic() {
+    let corpus = corpus();
+    let counts = std::cell::RefCell::new(std::collections::BTreeMap::<&str, usize>::new());
+    let mut runner = proptest::test_runner::TestRunner::new(config());
+    let strategy = (any::<usize>(), prop::collection::vec(edit(), 1..6));
+    let result = runner.run(&strategy, |(pick, edits)| {
         let (name, text) = &corpus[pick % corpus.len()];
         let mutated = mutate(text, &edits, &corpus);
-        if let Err(e) = exercise(&mutated) {
-            return Err(TestCaseError::fail(format!("{name} mutated by {edits:?}: {e}\n{mutated}")));
+        match exercise(&mutated) {
+            Ok(outcome) => {
+                *counts.borrow_mut().entry(outcome).or_default() += 1;
+                Ok(())
+            }
+            Err(e) => Err(TestCaseError::fail(format!(
+                "{name} mutated by {edits:?}: {e}\n{mutated}"
+            ))),
         }
+    });
+    println!("mutated inputs by outcome: {:?}", counts.borrow());
+    if let Err(e) = result {
+        panic!("{e}");
     }
 }
