@@ -30,18 +30,19 @@ fn every_preset_reproduces_its_golden_run() {
     );
 }
 
-/// The comparison itself: a value off by more than the tolerance, a zero of one unit off by the
-/// noise allowed for another, a missing line and an extra one are each reported; rounding noise
-/// (relative, or of the largest value of the same unit) is not.
+/// The comparison itself: a value off by more than the tolerance, a zero off by more than the
+/// noise of its own run, a missing line and an extra one are each reported; rounding noise
+/// (relative, or of the largest value in the same run) is not.
 #[test]
 fn the_comparison_catches_a_changed_value_and_a_missing_line() {
-    // z is zero up to the noise of x, of the same unit; v is of another unit.
-    let golden = "a x N 1000.0\na y N 2.0\na z N 0.0\na v rad 0.0\n";
-    let noisy = "a x N 1000.0000000001\na y N 2.0\na z N 1e-10\na v rad 0.0\n";
+    // z and v are zero up to the noise of x (1e-12 of 1000 in the same run); run b is small.
+    let golden = "a x N 1000.0\na y N 2.0\na z N 0.0\na v rad 0.0\nb u m 1e-3\nb s m 0.0\n";
+    let noisy =
+        "a x N 1000.0000000001\na y N 2.0\na z N 1e-10\na v rad -1e-10\nb u m 1e-3\nb s m 1e-16\n";
     let r = compare(golden, noisy).unwrap();
     assert!(r.failures.is_empty(), "{:?}", r.failures);
-    assert_eq!((r.values, r.identical), (4, 2));
-    let changed = "a x N 1000.001\na z N 0.0\na v rad 1e-10\na w N 3.0\n";
+    assert_eq!((r.values, r.identical), (6, 2));
+    let changed = "a x N 1000.001\na z N 0.0\na v rad 1e-8\na w N 3.0\nb u m 1e-3\nb s m 1e-14\n";
     let r = compare(golden, changed).unwrap();
-    assert_eq!(r.failures.len(), 4, "{:?}", r.failures);
+    assert_eq!(r.failures.len(), 5, "{:?}", r.failures);
 }

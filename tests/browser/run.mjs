@@ -535,24 +535,24 @@ async function testGolden(base, figures) {
   try {
     const { page } = await openLesson(context, base, "lesson=spinup");
     const got = await page.evaluate(() => window.rotorlab.golden());
-    // "PRESET CHANNEL UNIT VALUE" lines → key "PRESET CHANNEL" → { unit: "PRESET UNIT", value }.
+    // "PRESET CHANNEL UNIT VALUE" lines → key "PRESET CHANNEL" → { run: PRESET, value }.
     const parse = (text) => new Map(text.split("\n").filter((l) => l.trim() && !l.startsWith("#")).map((l) => {
-      const [preset, channel, unit, value] = l.trim().split(/\s+/);
-      return [`${preset} ${channel}`, { unit: `${preset} ${unit}`, value: Number(value) }];
+      const [preset, channel, , value] = l.trim().split(/\s+/);
+      return [`${preset} ${channel}`, { run: preset, value: Number(value) }];
     }));
     const golden = parse(fs.readFileSync(path.resolve(here, "../../core/tests/golden/runs.txt"), "utf8"));
     const mine = parse(got);
     const largest = new Map();
-    for (const { unit, value } of golden.values()) largest.set(unit, Math.max(largest.get(unit) || 0, Math.abs(value)));
+    for (const { run, value } of golden.values()) largest.set(run, Math.max(largest.get(run) || 0, Math.abs(value)));
     let identical = 0, worst = [0, ""];
     const bad = [];
-    for (const [key, { unit, value: w }] of golden) {
+    for (const [key, { run, value: w }] of golden) {
       const g = mine.get(key)?.value;
       if (g === undefined) { bad.push(`${key}: missing`); continue; }
       if (Object.is(g, w)) { identical++; continue; }
       const diff = Math.abs(g - w), rel = diff / Math.max(Math.abs(g), Math.abs(w), Number.MIN_VALUE);
       if (rel > worst[0]) worst = [rel, key];
-      if (!(diff <= GOLDEN_RELATIVE * Math.max(Math.abs(g), Math.abs(w)) + GOLDEN_FLOOR * largest.get(unit))) bad.push(`${key}: ${g}, golden ${w}`);
+      if (!(diff <= GOLDEN_RELATIVE * Math.max(Math.abs(g), Math.abs(w)) + GOLDEN_FLOOR * largest.get(run))) bad.push(`${key}: ${g}, golden ${w}`);
     }
     check(!got.startsWith("error") && golden.size > 500 && mine.size === golden.size && bad.length === 0,
       `golden: ${golden.size} values of every preset's short run agree with native (${identical} bit-identical, largest relative difference ${worst[0].toExponential(1)} at ${worst[1] || "-"})`,

@@ -6,10 +6,13 @@
 //! They agree to rounding, not bit for bit: the standard library's `sin`, `cos` and `atan2` come
 //! from the system's C library natively (glibc) and from Rust's port of musl's in wasm, and the
 //! two may differ in the last bit. [`compare`] therefore allows a relative difference of
-//! [`GOLDEN_RELATIVE`], or [`GOLDEN_FLOOR`] of the largest value of the same unit in the same run
-//! (a balanced rotor's hub force is zero up to the rounding of blade forces ten orders of
-//! magnitude larger, and that noise differs between the targets), and reports how many values
-//! are bit-identical and the largest difference found.
+//! [`GOLDEN_RELATIVE`], or [`GOLDEN_FLOOR`] of the largest value in the same run: a quantity
+//! that is zero by symmetry (a balanced rotor's hub force, a hovering quadrotor's sideways
+//! speed) is zero only up to the rounding of the large ones it is computed from (blade forces ten
+//! orders of magnitude larger, gravity integrated over the run), in any unit, and that noise
+//! differs between the targets. It reports how many values are bit-identical and the largest
+//! difference found. Bit-identical runs would need every transcendental function from one
+//! library on both targets.
 
 use crate::models::Simulation;
 use crate::scenario::{Scenario, preset_names};
@@ -18,8 +21,8 @@ use crate::scenario::{Scenario, preset_names};
 pub const GOLDEN_STEPS: usize = 500;
 /// Relative difference allowed between a value and its golden value.
 pub const GOLDEN_RELATIVE: f64 = 1e-9;
-/// Difference allowed on top, as a share of the largest value of the same unit in the same run:
-/// for values that are zero up to the rounding noise of larger ones.
+/// Difference allowed on top, as a share of the largest value in the same run (any unit): for
+/// values that are zero up to the rounding noise of larger ones.
 pub const GOLDEN_FLOOR: f64 = 1e-12;
 
 /// The table of every preset's golden run: one line `PRESET CHANNEL UNIT VALUE` per channel,
@@ -65,10 +68,10 @@ pub struct GoldenReport {
     pub failures: Vec<String>,
 }
 
-/// One parsed line: "PRESET CHANNEL", "PRESET UNIT", value.
+/// One parsed line: "PRESET CHANNEL", the preset, value.
 struct Line {
     key: String,
-    unit: String,
+    run: String,
     value: f64,
 }
 
@@ -79,7 +82,7 @@ fn parse(table: &str) -> Result<Vec<Line>, String> {
         .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
         .map(|l| {
             let words: Vec<&str> = l.split_whitespace().collect();
-            let [preset, channel, unit, value] = words[..] else {
+            let [preset, channel, _unit, value] = words[..] else {
                 return Err(format!("golden line not PRESET CHANNEL UNIT VALUE: {l:?}"));
             };
             let value = value
@@ -87,7 +90,7 @@ fn parse(table: &str) -> Result<Vec<Line>, String> {
                 .map_err(|e| format!("golden line {l:?}: {e}"))?;
             Ok(Line {
                 key: format!("{preset} {channel}"),
-                unit: format!("{preset} {unit}"),
+                run: preset.to_owned(),
                 value,
             })
         })
@@ -100,10 +103,10 @@ pub fn compare(golden: &str, got: &str) -> Result<GoldenReport, String> {
     let want = parse(golden)?;
     let have = parse(got)?;
     let lookup: HashMap<&str, f64> = have.iter().map(|l| (l.key.as_str(), l.value)).collect();
-    // The largest golden value of each unit in each run.
+    // The largest golden value of each run.
     let mut largest: HashMap<&str, f64> = HashMap::new();
     for l in &want {
-        let m = largest.entry(l.unit.as_str()).or_insert(0.0);
+        let m = largest.entry(l.run.as_str()).or_insert(0.0);
         *m = m.max(l.value.abs());
     }
     let mut report = GoldenReport::default();
@@ -124,7 +127,7 @@ pub fn compare(golden: &str, got: &str) -> Result<GoldenReport, String> {
             report.worst = (rel, key.clone());
         }
         // A NaN on either side fails too.
-        let floor = GOLDEN_FLOOR * largest.get(l.unit.as_str()).copied().unwrap_or(0.0);
+        let floor = GOLDEN_FLOOR * largest.get(l.run.as_str()).copied().unwrap_or(0.0);
         let within = diff <= GOLDEN_RELATIVE * w.abs().max(g.abs()) + floor;
         if !within {
             report.failures.push(format!(
