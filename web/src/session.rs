@@ -58,7 +58,11 @@ impl Session {
         };
         for (k, v) in overrides {
             if let Err(e) = session.set(k, v) {
-                problems.push(format!("Ignoring {k} = {v} from the link: {e}"));
+                problems.push(format!(
+                    "Ignoring {} = {} from the link: {e}",
+                    rotorlab::scenario::clip(k),
+                    rotorlab::scenario::clip(v)
+                ));
             }
         }
         session.start_spectrogram();

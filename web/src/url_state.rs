@@ -7,6 +7,7 @@
 //! keys produce a message and fall back to the defaults.
 
 use crate::lesson::Lesson;
+use rotorlab::scenario::clip;
 
 /// State carried in the URL fragment.
 #[derive(Clone, Debug, PartialEq)]
@@ -48,7 +49,8 @@ impl UrlState {
                 "lesson" => match Lesson::from_id(&value) {
                     Some(l) => lesson = l,
                     None => problems.push(format!(
-                        "Unknown lesson \"{value}\" in the link; opening \"{}\".",
+                        "Unknown lesson \"{}\" in the link; opening \"{}\".",
+                        clip(&value),
                         Lesson::default().title()
                     )),
                 },
@@ -57,7 +59,8 @@ impl UrlState {
                         preset = Some(value);
                     } else {
                         problems.push(format!(
-                            "Unknown preset \"{value}\" in the link; using the lesson's preset."
+                            "Unknown preset \"{}\" in the link; using the lesson's preset.",
+                            clip(&value)
                         ));
                     }
                 }
@@ -66,7 +69,8 @@ impl UrlState {
                         overrides.push(("rotor.speed.omega_set".to_owned(), value));
                     }
                     _ => problems.push(format!(
-                        "omega = \"{value}\" in the link is not a number; using the preset's rotor speed."
+                        "omega = \"{}\" in the link is not a number; using the preset's rotor speed.",
+                        clip(&value)
                     )),
                 },
                 "debug_panic" => debug_panic = value == "1",
@@ -74,11 +78,15 @@ impl UrlState {
                     _ if value == "max" => speed = None,
                     Ok(f) if f.is_finite() && (0.1..=10.0).contains(&f) => speed = Some(f),
                     _ => problems.push(format!(
-                        "speed = \"{value}\" in the link is not 0.1 … 10 or max; running at 1×."
+                        "speed = \"{}\" in the link is not 0.1 … 10 or max; running at 1×.",
+                        clip(&value)
                     )),
                 },
                 k if k.contains('.') => overrides.push((k.to_owned(), value)),
-                other => problems.push(format!("Ignoring unknown key \"{other}\" in the link.")),
+                other => problems.push(format!(
+                    "Ignoring unknown key \"{}\" in the link.",
+                    clip(other)
+                )),
             }
         }
         let preset = preset.unwrap_or_else(|| lesson.preset().to_owned());
@@ -196,6 +204,19 @@ mod tests {
         assert!(problems[1].contains("no-such"));
         assert!(problems[2].contains("omega"));
         assert!(problems[3].contains("zoom"));
+    }
+
+    /// A 100 kB value or key in a link gives a message of ordinary length, not a copy of it.
+    #[test]
+    fn long_values_give_short_messages() {
+        let long = "9".repeat(100_000);
+        let (_, problems) = parse(&format!(
+            "lesson={long}&preset={long}&omega=x{long}&speed={long}&{long}"
+        ));
+        assert_eq!(problems.len(), 5, "{problems:?}");
+        for p in &problems {
+            assert!(p.len() < 300, "{} bytes: {}…", p.len(), &p[..100]);
+        }
     }
 
     #[test]
