@@ -34,14 +34,14 @@ export function serve() {
   return new Promise((resolve) => server.listen(0, "127.0.0.1", () => resolve(server)));
 }
 
-/** A fresh Chromium profile with `flags`, 1280×800. */
-export async function launch(flags) {
+/** A fresh Chromium profile with `flags` and a window of `size` CSS pixels (1280×800). */
+export async function launch(flags, size = { width: 1280, height: 800 }) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), "rotorlab-chromium-"));
   const context = await chromium.launchPersistentContext(dir, {
     executablePath: "/usr/bin/chromium",
-    args: [...flags, "--window-size=1280,800"],
+    args: [...flags, `--window-size=${size.width},${size.height}`],
     ignoreDefaultArgs: ["--headless"],
-    viewport: { width: 1280, height: 800 },
+    viewport: size,
   });
   return { context, dir };
 }

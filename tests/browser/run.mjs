@@ -7,88 +7,27 @@
 // and once: a bad link falls back with a message; a browser without WebGPU/WebGL2, a failed wasm
 // download (with a working Retry) and an app panic each show a readable message.
 // Any page error or console error fails the test, with the browser console in the output.
-import { chromium } from "playwright-core";
-import http from "node:http";
 import fs from "node:fs";
-import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { PNG } from "pngjs";
+import { BASE_FLAGS, serve, launch, recordConsole, isError, waitReady, status, median } from "./harness.mjs";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const root = path.resolve(here, "../../www");
 const outDir = path.join(here, "out");
 fs.mkdirSync(outDir, { recursive: true });
 
-const BASE_FLAGS = [
-  "--headless=new", "--no-sandbox", "--disable-background-networking", "--disable-component-update",
-  "--disable-sync", "--no-first-run", "--disable-quic", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
-];
 const BACKENDS = [
   { name: "webgl2", flags: BASE_FLAGS, expect: /WebGL2|GL/ },
   { name: "webgpu", flags: [...BASE_FLAGS, "--enable-unsafe-webgpu", "--enable-features=Vulkan", "--use-vulkan=swiftshader"], expect: /WebGPU/ },
 ];
-const READY_TIMEOUT_MS = 90_000;
-
-const MIME = { ".html": "text/html", ".js": "text/javascript", ".css": "text/css", ".wasm": "application/wasm", ".png": "image/png", ".svg": "image/svg+xml" };
-function serve() {
-  const server = http.createServer((req, res) => {
-    const url = new URL(req.url, "http://127.0.0.1");
-    let file = path.normalize(path.join(root, decodeURIComponent(url.pathname)));
-    if (!file.startsWith(root)) { res.writeHead(403).end(); return; }
-    if (fs.existsSync(file) && fs.statSync(file).isDirectory()) file = path.join(file, "index.html");
-    fs.readFile(file, (err, data) => {
-      if (err) { res.writeHead(404).end("not found"); return; }
-      res.writeHead(200, { "Content-Type": MIME[path.extname(file)] || "application/octet-stream", "Cache-Control": "no-store" });
-      res.end(data);
-    });
-  });
-  return new Promise((resolve) => server.listen(0, "127.0.0.1", () => resolve(server)));
-}
-
 let failures = 0;
 let passes = 0;
 function check(cond, what, context = "") {
   if (cond) { passes++; console.log(`  ok   ${what}`); }
   else { failures++; console.log(`  FAIL ${what}${context ? "\n" + context : ""}`); }
 }
-
-async function launch(flags) {
-  const dir = fs.mkdtempSync(path.join(os.tmpdir(), "rotorlab-chromium-"));
-  const context = await chromium.launchPersistentContext(dir, {
-    executablePath: "/usr/bin/chromium",
-    args: [...flags, "--window-size=1280,800"],
-    ignoreDefaultArgs: ["--headless"],
-    viewport: { width: 1280, height: 800 },
-  });
-  return { context, dir };
-}
-
-function recordConsole(page) {
-  const log = [];
-  page.on("console", (m) => log.push(`[console.${m.type()}] ${m.text()}`));
-  page.on("pageerror", (e) => log.push(`[pageerror] ${e.message}`));
-  return log;
-}
-const isError = (line) => line.startsWith("[pageerror]") || line.startsWith("[console.error]");
-
-async function waitReady(page) {
-  const t0 = Date.now();
-  while (Date.now() - t0 < READY_TIMEOUT_MS) {
-    const s = await page.evaluate(() => {
-      if (window.rotorlabPageError) return { pageError: window.rotorlabPageError };
-      if (!window.rotorlab) return null;
-      const st = window.rotorlab.status();
-      return st.ready && st.frames > 3 ? { ...st, at: performance.now() } : null;
-    });
-    if (s) return s;
-    await page.waitForTimeout(50);
-  }
-  throw new Error("the app did not report ready within " + READY_TIMEOUT_MS / 1000 + " s");
-}
-
-const status = (page) => page.evaluate(() => window.rotorlab.status());
-const widget = (st, name) => (st.widgets.find(([n]) => n === name) || [null, null])[1];
 
 function analyseRegion(pngBuffer, [x, y, w, h]) {
   const png = PNG.sync.read(pngBuffer);
@@ -110,7 +49,7 @@ function analyseRegion(pngBuffer, [x, y, w, h]) {
   return { total, distinct: counts.size, dominantFraction: dominant / total, bladeLike };
 }
 
-function median(xs) { const s = [...xs].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; }
+const widget = (st, name) => (st.widgets.find(([n]) => n === name) || [null, null])[1];
 function percentile(xs, p) { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.floor(p * s.length))]; }
 
 // Clicks the widget `name`, saves the download it starts as `file` and describes the PNG.
@@ -486,13 +425,7 @@ async function testLessons(base, figures) {
 // the lesson panel and back; the lesson runs and draws.
 async function testPhone(base) {
   console.log("\n# phone (390×844, WebGL2)");
-  const dir = fs.mkdtempSync(path.join(os.tmpdir(), "rotorlab-chromium-"));
-  const context = await chromium.launchPersistentContext(dir, {
-    executablePath: "/usr/bin/chromium",
-    args: [...BASE_FLAGS, "--window-size=390,844"],
-    ignoreDefaultArgs: ["--headless"],
-    viewport: { width: 390, height: 844 },
-  });
+  const { context } = await launch(BASE_FLAGS, { width: 390, height: 844 });
   try {
     for (const id of ["spinup", "trms-pid", "quad-mission"]) {
       const { page, lines } = await openLesson(context, base, `lesson=${id}`);
