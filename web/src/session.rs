@@ -60,8 +60,8 @@ impl Session {
             if let Err(e) = session.set(k, v) {
                 problems.push(format!(
                     "Ignoring {} = {} from the link: {e}",
-                    rotorlab::scenario::clip(k),
-                    rotorlab::scenario::clip(v)
+                    rotorlab::scenario::clip_to(k, crate::url_state::SHOWN_CHARS),
+                    rotorlab::scenario::clip_to(v, crate::url_state::SHOWN_CHARS)
                 ));
             }
         }

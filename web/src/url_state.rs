@@ -7,7 +7,16 @@
 //! keys produce a message and fall back to the defaults.
 
 use crate::lesson::Lesson;
-use rotorlab::scenario::clip;
+use rotorlab::scenario::clip_to;
+
+/// Characters of a link's key or value that its messages repeat (a 100 kB value is shown cut,
+/// with its length).
+pub const SHOWN_CHARS: usize = 24;
+
+/// `text` cut to [`SHOWN_CHARS`] for a message.
+fn clip(text: &str) -> String {
+    clip_to(text, SHOWN_CHARS)
+}
 
 /// State carried in the URL fragment.
 #[derive(Clone, Debug, PartialEq)]
@@ -215,7 +224,7 @@ mod tests {
         ));
         assert_eq!(problems.len(), 5, "{problems:?}");
         for p in &problems {
-            assert!(p.len() < 300, "{} bytes: {}…", p.len(), &p[..100]);
+            assert!(p.len() < 200, "{} bytes: {}…", p.len(), &p[..100]);
         }
     }
 

@@ -379,7 +379,7 @@ pub fn clip(text: &str) -> String {
 }
 
 /// At most `n` characters of `text`, with its length when cut.
-fn clip_to(text: &str, n: usize) -> String {
+pub fn clip_to(text: &str, n: usize) -> String {
     match text.char_indices().nth(n) {
         Some((i, _)) => format!("{}… ({} bytes)", &text[..i], text.len()),
         None => text.to_string(),

@@ -51,7 +51,7 @@
 
 mod error;
 mod keys;
-pub use keys::clip;
+pub use keys::{clip, clip_to};
 mod param_table;
 mod presets;
 mod schema;
