@@ -85,8 +85,10 @@ async function soak(context, base) {
   const mins = rows.map((r) => r.min);
   const heapSlope = slope(mins, rows.map((r) => r.heap / 2 ** 20));
   const wasmAfterWarmup = rows[rows.length - 1].wasm - rows[Math.min(q, rows.length - 1)].wasm;
-  const cpuEarly = median(rows.slice(q, 2 * q).map((r) => r.cpu));
-  const cpuLate = median(rows.slice(-q).map((r) => r.cpu));
+  // A soak too short for quarters (SOAK_MINUTES under a minute) compares all its samples.
+  const early = rows.slice(q, 2 * q), late = rows.slice(-q);
+  const cpuEarly = median((early.length ? early : rows).map((r) => r.cpu));
+  const cpuLate = median((late.length ? late : rows).map((r) => r.cpu));
   const wall = (Date.now() - t0) / 1000;
   const fps = (rows[rows.length - 1].frames - rows[0].frames) / (60 * (rows[rows.length - 1].min - rows[0].min) || 1);
   const last = rows[rows.length - 1];
