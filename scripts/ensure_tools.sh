@@ -40,9 +40,13 @@ apt_install() {
   apt-get install -y -qq "$@" >/dev/null
 }
 
-# scripts/serve.sh serves www/ with Python's http.server.
+# scripts/serve.sh serves www/ with Python's http.server (scripts/serve.py).
 if ! command -v python3 >/dev/null 2>&1; then
   apt_install python3
+fi
+# scripts/build_web.sh writes brotli copies of the wasm when it can (gzip ones always).
+if ! command -v brotli >/dev/null 2>&1; then
+  apt_install brotli || say "brotli could not be installed: the build writes gzip copies only"
 fi
 
 if [ "$what" = "test" ]; then

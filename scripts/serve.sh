@@ -6,4 +6,5 @@ cd "$(dirname "$0")/.."
 scripts/build_web.sh release
 port=${PORT:-8080}
 echo "RotorLab is at http://127.0.0.1:$port/  (Ctrl-C to stop)"
-exec python3 -m http.server "$port" --bind 127.0.0.1 --directory www
+# Like `python3 -m http.server`, and it sends the precompressed wasm (about a third of the bytes).
+exec python3 scripts/serve.py --port "$port" --directory www

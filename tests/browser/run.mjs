@@ -9,6 +9,7 @@
 // Any page error or console error fails the test, with the browser console in the output.
 import fs from "node:fs";
 import path from "node:path";
+import { spawn } from "node:child_process";
 import { fileURLToPath } from "node:url";
 import { PNG } from "pngjs";
 import { BASE_FLAGS, serve, launch, recordConsole, isError, waitReady, status, median } from "./harness.mjs";
@@ -499,9 +500,45 @@ async function testGolden(base, figures) {
   }
 }
 
+// The README's server (scripts/serve.py, which scripts/serve.sh runs) sends the precompressed
+// wasm that scripts/build_web.sh writes, and the page starts from it.
+async function testCompressedServe(figures) {
+  console.log("\n# scripts/serve.py: the precompressed wasm");
+  const proc = spawn("python3", [path.resolve(here, "../../scripts/serve.py"), "--port", "0", "--directory", root], { stdio: ["ignore", "pipe", "pipe"] });
+  try {
+    const port = await new Promise((resolve, reject) => {
+      let out = "";
+      proc.stdout.on("data", (d) => { out += d; const m = out.match(/serving on (\d+)/); if (m) resolve(Number(m[1])); });
+      proc.on("exit", (code) => reject(new Error(`serve.py exited with ${code}`)));
+      setTimeout(() => reject(new Error("serve.py did not start within 10 s")), 10_000);
+    });
+    const { context } = await launch(BACKENDS[0].flags);
+    try {
+      const page = await context.newPage();
+      let wasm = null;
+      page.on("response", (r) => { if (r.url().endsWith("/rotorlab_web_bg.wasm")) wasm = r; });
+      await page.goto(`http://127.0.0.1:${port}/#lesson=spinup`, { waitUntil: "load" });
+      const st = await waitReady(page);
+      const raw = fs.statSync(path.join(root, "pkg", "rotorlab_web_bg.wasm")).size;
+      const encoding = wasm ? (wasm.headers()["content-encoding"] || "none") : "no response";
+      const sent = wasm ? (await wasm.request().sizes()).responseBodySize : NaN;
+      check(!st.pageError && /^(br|gzip)$/.test(encoding) && sent < raw / 2,
+        `serve.py sends the wasm ${encoding}-compressed (${sent} of ${raw} bytes) and the page starts`);
+      figures["wasm as scripts/serve.py sends it (bytes, encoding; raw bytes)"] = `${sent}, ${encoding}; ${raw}`;
+    } finally {
+      await context.close();
+    }
+  } catch (err) {
+    check(false, `serve.py: ${err.message}`);
+  } finally {
+    proc.kill();
+  }
+}
+
 const server = await serve();
 const base = `http://127.0.0.1:${server.address().port}`;
 const figures = {};
+await testCompressedServe(figures);
 await testGolden(base, figures);
 for (const backend of BACKENDS) await testBackend(base, backend, figures);
 await testPageMessages(base);
