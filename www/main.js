@@ -57,8 +57,8 @@ async function boot() {
     panicMessage: () => handle.panic_message(),
     // The wasm linear memory, bytes (it only grows: flat means no leak), for the soak check.
     memoryBytes: () => wasm.memory.buffer.byteLength,
-    // Every preset's golden run as this wasm build computes it (the browser test compares it).
-    golden: () => handle.golden(),
+    // Every preset's golden run as this wasm build computes it, against the native table.
+    goldenReport: (table) => JSON.parse(handle.golden_report(table)),
   };
   const watch = setInterval(() => {
     if (handle.has_panicked()) {

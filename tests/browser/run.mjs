@@ -461,37 +461,19 @@ async function testPhone(base) {
 
 // The page's wasm build against the golden runs the native tests hold to
 // (core/tests/golden/runs.txt, see rotorlab::models::golden): every preset's channels after a
-// short run, within the same tolerance; reports how many values are bit-identical.
-const GOLDEN_RELATIVE = 1e-9, GOLDEN_FLOOR = 1e-12;
+// short run, compared in the page by the same rule as natively; reports how many values are
+// bit-identical.
 async function testGolden(base, figures) {
   console.log("\n# golden runs (wasm against native)");
   const { context } = await launch(BACKENDS[0].flags);
   try {
     const { page } = await openLesson(context, base, "lesson=spinup");
-    const got = await page.evaluate(() => window.rotorlab.golden());
-    // "PRESET CHANNEL UNIT VALUE" lines → key "PRESET CHANNEL" → { run: PRESET, value }.
-    const parse = (text) => new Map(text.split("\n").filter((l) => l.trim() && !l.startsWith("#")).map((l) => {
-      const [preset, channel, , value] = l.trim().split(/\s+/);
-      return [`${preset} ${channel}`, { run: preset, value: Number(value) }];
-    }));
-    const golden = parse(fs.readFileSync(path.resolve(here, "../../core/tests/golden/runs.txt"), "utf8"));
-    const mine = parse(got);
-    const largest = new Map();
-    for (const { run, value } of golden.values()) largest.set(run, Math.max(largest.get(run) || 0, Math.abs(value)));
-    let identical = 0, worst = [0, ""];
-    const bad = [];
-    for (const [key, { run, value: w }] of golden) {
-      const g = mine.get(key)?.value;
-      if (g === undefined) { bad.push(`${key}: missing`); continue; }
-      if (Object.is(g, w)) { identical++; continue; }
-      const diff = Math.abs(g - w), rel = diff / Math.max(Math.abs(g), Math.abs(w), Number.MIN_VALUE);
-      if (rel > worst[0]) worst = [rel, key];
-      if (!(diff <= GOLDEN_RELATIVE * Math.max(Math.abs(g), Math.abs(w)) + GOLDEN_FLOOR * largest.get(run))) bad.push(`${key}: ${g}, golden ${w}`);
-    }
-    check(!got.startsWith("error") && golden.size > 500 && mine.size === golden.size && bad.length === 0,
-      `golden: ${golden.size} values of every preset's short run agree with native (${identical} bit-identical, largest relative difference ${worst[0].toExponential(1)} at ${worst[1] || "-"})`,
-      got.startsWith("error") ? got : bad.slice(0, 20).join("\n"));
-    figures["golden runs: values, bit-identical, largest relative difference"] = `${golden.size}, ${identical}, ${worst[0].toExponential(1)}`;
+    const table = fs.readFileSync(path.resolve(here, "../../core/tests/golden/runs.txt"), "utf8");
+    const r = await page.evaluate((t) => window.rotorlab.goldenReport(t), table);
+    check(!r.error && r.values > 500 && r.failures.length === 0,
+      `golden: ${r.values} values of every preset's short run agree with native (${r.identical} bit-identical, largest relative difference ${(r.worst ?? 0).toExponential(1)} at ${r.worst_at || "-"})`,
+      r.error || (r.failures || []).slice(0, 20).join("\n"));
+    figures["golden runs: values, bit-identical, largest relative difference"] = `${r.values}, ${r.identical}, ${(r.worst ?? 0).toExponential(1)}`;
     await page.close();
   } catch (err) {
     check(false, `golden: ${err.message}`);

@@ -277,30 +277,17 @@ impl RotorLabApp {
             return;
         };
         let mode = h.rotor.aero.inflow;
-        let mut pick = None;
-        ui.horizontal(|ui| {
-            let name = INFLOW_MODELS
-                .iter()
-                .find(|m| m.0 == mode)
-                .map_or("", |m| m.2);
-            let r = egui::ComboBox::from_label("Inflow")
-                .selected_text(name)
-                .show_ui(ui, |ui| {
-                    for (m, value, label) in INFLOW_MODELS {
-                        if ui.selectable_label(m == mode, label).clicked() && m != mode {
-                            pick = Some(value);
-                        }
-                    }
-                })
-                .response
-                .on_hover_text(
-                    "How the rotor's downwash is found. Uniform: one induced velocity over the disc \
-                     (momentum theory). Pitt–Peters: that mean and its fore–aft and lateral \
-                     gradients, which in forward flight tilt the disc sideways. Another model \
-                     starts the run again from t = 0: each has its own states.",
-                );
-            self.note_widget("inflow", r.rect);
-        });
+        let (pick, r) = mode_picker(
+            ui,
+            "Inflow",
+            &INFLOW_MODELS,
+            mode,
+            "How the rotor's downwash is found. Uniform: one induced velocity over the disc \
+             (momentum theory). Pitt–Peters: that mean and its fore–aft and lateral gradients, \
+             which in forward flight tilt the disc sideways. Another model starts the run again \
+             from t = 0: each has its own states.",
+        );
+        self.note_widget("inflow", r.rect);
         if let Some(value) = pick {
             self.set_param("rotor.aero.inflow", value);
         }
@@ -419,23 +406,13 @@ impl RotorLabApp {
         };
         let mode = q.control.mode;
         let points = q.mission.waypoints.clone();
-        let mut pick = None;
-        ui.horizontal(|ui| {
-            let name = CONTROLLERS.iter().find(|c| c.0 == mode).map_or("", |c| c.2);
-            egui::ComboBox::from_label("Controller")
-                .selected_text(name)
-                .show_ui(ui, |ui| {
-                    for (m, value, label) in CONTROLLERS {
-                        if ui.selectable_label(m == mode, label).clicked() && m != mode {
-                            pick = Some(value);
-                        }
-                    }
-                })
-                .response
-                .on_hover_text(
-                    "Another controller starts the run again from t = 0: each has its own states.",
-                );
-        });
+        let (pick, _) = mode_picker(
+            ui,
+            "Controller",
+            &CONTROLLERS,
+            mode,
+            "Another controller starts the run again from t = 0: each has its own states.",
+        );
         if let Some(value) = pick {
             // Each controller has its own states, so the run starts again from t = 0.
             self.set_param("control.mode", value);
@@ -887,4 +864,33 @@ fn blade_color32(k: usize) -> egui::Color32 {
         (c[1] * 255.0) as u8,
         (c[2] * 255.0) as u8,
     )
+}
+
+/// A combo box labelled `label` over `modes` (mode, scenario value, label a student reads) with
+/// `current` selected: the value of the mode picked this frame, if another, and the response.
+fn mode_picker<M: PartialEq + Copy>(
+    ui: &mut egui::Ui,
+    label: &str,
+    modes: &[(M, &'static str, &'static str)],
+    current: M,
+    hover: &str,
+) -> (Option<&'static str>, egui::Response) {
+    let mut pick = None;
+    let name = modes.iter().find(|m| m.0 == current).map_or("", |m| m.2);
+    let response = ui
+        .horizontal(|ui| {
+            egui::ComboBox::from_label(label)
+                .selected_text(name)
+                .show_ui(ui, |ui| {
+                    for &(m, value, text) in modes {
+                        if ui.selectable_label(m == current, text).clicked() && m != current {
+                            pick = Some(value);
+                        }
+                    }
+                })
+                .response
+                .on_hover_text(hover)
+        })
+        .inner;
+    (pick, response)
 }

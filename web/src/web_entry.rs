@@ -70,11 +70,23 @@ impl WebHandle {
         crate::status::status_json()
     }
 
-    /// Every preset's golden run computed by this wasm build (`rotorlab::models::golden`): the
-    /// browser test compares it with the table the native tests hold to. An error says which
-    /// preset failed.
-    pub fn golden(&self) -> String {
-        rotorlab::models::golden::golden_table().unwrap_or_else(|e| format!("error: {e}"))
+    /// Every preset's golden run computed by this wasm build, compared with the table `golden`
+    /// the native tests hold to (`rotorlab::models::golden::compare`, the same rule), as JSON:
+    /// `{values, identical, worst, worst_at, failures}`, or `{error}`.
+    pub fn golden_report(&self, golden: &str) -> String {
+        let report = rotorlab::models::golden::golden_table()
+            .and_then(|mine| rotorlab::models::golden::compare(golden, &mine));
+        match report {
+            Ok(r) => serde_json::json!({
+                "values": r.values,
+                "identical": r.identical,
+                "worst": r.worst.0,
+                "worst_at": r.worst.1,
+                "failures": r.failures,
+            }),
+            Err(e) => serde_json::json!({ "error": e }),
+        }
+        .to_string()
     }
 }
 

@@ -85,29 +85,31 @@ impl Polar {
         }
     }
 
-    /// Calls `run` with this polar's look-up as a closure of its own type, so that a loop over
-    /// many strips is compiled once per kind of airfoil with the look-up inlined.
+    /// The look-up by kind, for a loop over many strips that matches once and inlines it.
     #[inline]
-    pub(crate) fn with_lookup<R>(&self, run: impl LookupUser<R>) -> R {
+    pub(crate) fn lookup(&self) -> Lookup<'_> {
         match &self.kind {
-            PolarKind::Thin { lift_slope, drag } => {
-                let (a, d) = (*lift_slope, *drag);
-                run.run(move |alpha| thin(a, d, alpha))
-            }
-            PolarKind::Table { samples } => run.run(move |alpha| table(samples, alpha)),
+            PolarKind::Thin { lift_slope, drag } => Lookup::Thin {
+                lift_slope: *lift_slope,
+                drag: *drag,
+            },
+            PolarKind::Table { samples } => Lookup::Table(samples),
         }
     }
 }
 
-/// Code generic over a polar's look-up (see [`Polar::with_lookup`]).
-pub(crate) trait LookupUser<R> {
-    /// Runs with `lookup`, the coefficients at an angle of attack (rad).
-    fn run(self, lookup: impl Fn(f64) -> Coefficients) -> R;
+/// A polar's look-up by kind (see [`Polar::lookup`]): [`thin`] or [`table`].
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Lookup<'a> {
+    /// The thin airfoil's lift slope (1/rad) and drag.
+    Thin { lift_slope: f64, drag: f64 },
+    /// The resampled table.
+    Table(&'a [[f64; 3]]),
 }
 
 /// The thin airfoil of lift slope `lift_slope` (1/rad) and drag `drag` at `alpha` (rad).
 #[inline]
-fn thin(lift_slope: f64, drag: f64, alpha: f64) -> Coefficients {
+pub(crate) fn thin(lift_slope: f64, drag: f64, alpha: f64) -> Coefficients {
     let a = (alpha + FRAC_PI_2).rem_euclid(PI) - FRAC_PI_2;
     Coefficients {
         lift: lift_slope * a,
@@ -118,7 +120,7 @@ fn thin(lift_slope: f64, drag: f64, alpha: f64) -> Coefficients {
 
 /// Linear interpolation in `samples` (every [`GRID_DEG`] from −180°) at `alpha` (rad).
 #[inline]
-fn table(samples: &[[f64; 3]], alpha: f64) -> Coefficients {
+pub(crate) fn table(samples: &[[f64; 3]], alpha: f64) -> Coefficients {
     // α from atan2 plus a pitch lies within a turn of [−π, π): wrap by adding or subtracting
     // turns (no division on the common path).
     let mut a = alpha;

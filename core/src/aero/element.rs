@@ -1,6 +1,6 @@
 //! Blade-element loads of one section, and the stations along a span.
 
-use super::airfoil::{Coefficients, LookupUser, Polar};
+use super::airfoil::{Coefficients, Lookup, Polar, table, thin};
 use super::angle::atan2;
 use nalgebra::Vector3;
 
@@ -125,77 +125,67 @@ pub fn blade_load(
     v0: Vector3<f64>,
     w: Vector3<f64>,
 ) -> BladeLoad {
-    polar.with_lookup(Strips {
-        rho,
-        chord,
-        pitch,
-        stations,
-        air,
-        v0,
-        w,
-    })
-}
-
-/// The arguments of [`blade_load`], summed over the strips by [`LookupUser::run`].
-struct Strips<'a> {
-    rho: f64,
-    chord: f64,
-    pitch: f64,
-    stations: &'a [BladeStation],
-    air: Vector3<f64>,
-    v0: Vector3<f64>,
-    w: Vector3<f64>,
-}
-
-impl LookupUser<BladeLoad> for Strips<'_> {
-    #[inline]
-    fn run(self, lookup: impl Fn(f64) -> Coefficients) -> BladeLoad {
-        let Strips {
-            rho,
-            chord,
-            pitch,
+    // One loop per kind of airfoil, with its look-up inlined.
+    match polar.lookup() {
+        Lookup::Thin { lift_slope, drag } => strips(
+            |a| thin(lift_slope, drag, a),
+            (rho, chord, pitch),
             stations,
-            air,
-            v0,
-            w,
-        } = self;
-        let (base_y, base_z) = (air.y - v0.y, air.z - v0.z);
-        let (mut fy, mut fz, mut mx, mut my, mut mz) = (0.0, 0.0, 0.0, 0.0, 0.0);
-        let half_rho_c = 0.5 * rho * chord;
-        // Two passes per chunk of strips: the first (relative velocity, speed, angle of attack) has
-        // no dependence from strip to strip, so the processor overlaps the strips' long chains of
-        // square root and arc tangent; the second looks the coefficients up and sums the loads.
-        for chunk in stations.chunks(CHUNK) {
-            let (mut wy, mut wz) = ([0.0; CHUNK], [0.0; CHUNK]);
-            let (mut speed, mut alpha) = ([0.0; CHUNK], [0.0; CHUNK]);
-            for (j, st) in chunk.iter().enumerate() {
-                let (y, z) = (base_y - w.z * st.span, base_z + w.y * st.span);
-                wy[j] = y;
-                wz[j] = z;
-                speed[j] = (y * y + z * z).sqrt();
-                alpha[j] = atan2(z, -y) + pitch + st.twist;
-            }
-            for (j, st) in chunk.iter().enumerate() {
-                let u = speed[j];
-                if u == 0.0 {
-                    continue;
-                }
-                let c = lookup(alpha[j]);
-                let (wy, wz, s) = (wy[j], wz[j], st.span);
-                let k = half_rho_c * u * st.width;
-                let lift = st.lift_share * c.lift;
-                let sy = k * (lift * wz + c.drag * wy);
-                let sz = k * (-lift * wy + c.drag * wz);
-                fy += sy;
-                fz += sz;
-                mx += st.lift_share * k * u * chord * c.moment;
-                my -= s * sz;
-                mz += s * sy;
-            }
+            (air, v0, w),
+        ),
+        Lookup::Table(samples) => strips(
+            |a| table(samples, a),
+            (rho, chord, pitch),
+            stations,
+            (air, v0, w),
+        ),
+    }
+}
+
+/// [`blade_load`] with the airfoil's look-up `lookup` (coefficients at an angle of attack, rad).
+#[inline(always)]
+fn strips(
+    lookup: impl Fn(f64) -> Coefficients,
+    (rho, chord, pitch): (f64, f64, f64),
+    stations: &[BladeStation],
+    (air, v0, w): (Vector3<f64>, Vector3<f64>, Vector3<f64>),
+) -> BladeLoad {
+    let (base_y, base_z) = (air.y - v0.y, air.z - v0.z);
+    let (mut fy, mut fz, mut mx, mut my, mut mz) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    let half_rho_c = 0.5 * rho * chord;
+    // Two passes per chunk of strips: the first (relative velocity, speed, angle of attack) has
+    // no dependence from strip to strip, so the processor overlaps the strips' long chains of
+    // square root and arc tangent; the second looks the coefficients up and sums the loads.
+    for chunk in stations.chunks(CHUNK) {
+        let (mut wy, mut wz) = ([0.0; CHUNK], [0.0; CHUNK]);
+        let (mut speed, mut alpha) = ([0.0; CHUNK], [0.0; CHUNK]);
+        for (j, st) in chunk.iter().enumerate() {
+            let (y, z) = (base_y - w.z * st.span, base_z + w.y * st.span);
+            wy[j] = y;
+            wz[j] = z;
+            speed[j] = (y * y + z * z).sqrt();
+            alpha[j] = atan2(z, -y) + pitch + st.twist;
         }
-        BladeLoad {
-            force: Vector3::new(0.0, fy, fz),
-            moment: Vector3::new(mx, my, mz),
+        for (j, st) in chunk.iter().enumerate() {
+            let u = speed[j];
+            if u == 0.0 {
+                continue;
+            }
+            let c = lookup(alpha[j]);
+            let (wy, wz, s) = (wy[j], wz[j], st.span);
+            let k = half_rho_c * u * st.width;
+            let lift = st.lift_share * c.lift;
+            let sy = k * (lift * wz + c.drag * wy);
+            let sz = k * (-lift * wy + c.drag * wz);
+            fy += sy;
+            fz += sz;
+            mx += st.lift_share * k * u * chord * c.moment;
+            my -= s * sz;
+            mz += s * sy;
         }
+    }
+    BladeLoad {
+        force: Vector3::new(0.0, fy, fz),
+        moment: Vector3::new(mx, my, mz),
     }
 }

@@ -10,7 +10,7 @@
 
 use super::{AnalysisError, Linearizable, LinearizeOptions, modes_of, state_jacobian};
 use crate::integrate::System;
-use crate::models::helicopter::{Helicopter, Simulation};
+use crate::models::helicopter::{HINGE_GUARD_GUESS, Helicopter, Simulation};
 use nalgebra::DMatrix;
 
 /// |h λ| up to which RK4 is stable for every direction of λ in the left half plane that matters
@@ -92,10 +92,6 @@ pub fn step_size_cause(sim: &Simulation) -> Option<String> {
     explain_stop(sim.helicopter()?, sim.dt(), sim.time(), sim.state())
 }
 
-/// The words with which the hinge guard guesses a cause (a spring or damper too weak), which
-/// assume a step small enough for the model: see [`stop_message`].
-pub const GUARD_GUESS: &str = " motion grew without bound: ";
-
 /// The message of a run of `sim` that stopped with `message`, with its cause: where the step
 /// explains the stop, the step leads and the hinge guard's guess of a weak spring or damper
 /// (which would be wrong: with the step too large, any stiffness blows up) is left out; otherwise
@@ -104,7 +100,7 @@ pub fn stop_message(sim: &Simulation, message: &str) -> String {
     let Some(cause) = step_size_cause(sim) else {
         return message.to_owned();
     };
-    let symptom = match message.find(GUARD_GUESS) {
+    let symptom = match message.find(HINGE_GUARD_GUESS) {
         Some(i) => {
             // From the sentence "The flap motion grew without bound: …" to the end of the guess
             // (a context note in parentheses after it is kept).

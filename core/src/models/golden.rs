@@ -1,7 +1,8 @@
 //! The golden runs: every preset stepped [`GOLDEN_STEPS`] times from its start, and the value of
 //! every channel at the end. The native tests (`core/tests/golden.rs`) and the browser test (the
-//! page's wasm build, through its `golden()` export) each compare their values with the same
-//! stored table, `core/tests/golden/runs.txt`, so the two targets are held to the same numbers.
+//! page's wasm build, through its `golden_report()` export) each compare their values with the
+//! same stored table, `core/tests/golden/runs.txt`, by [`compare`], so the two targets are held to
+//! the same numbers by the same rule.
 //!
 //! They agree to rounding, not bit for bit: the standard library's `sin`, `cos` and `atan2` come
 //! from the system's C library natively (glibc) and from Rust's port of musl's in wasm, and the

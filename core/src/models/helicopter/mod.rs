@@ -102,7 +102,7 @@ pub use labels::{
     BodyKind, BodyPose, ControllerLabel, DofLabel, JointLabel, RotorKind, TangentLabel,
 };
 pub use linear::{blade_count, hub_azimuth_tangent, tangent_names};
-pub use system::{HINGE_GUARD, Helicopter, LAG_GUARD, LIVE_KEYS};
+pub use system::{HINGE_GUARD, HINGE_GUARD_GUESS, Helicopter, LAG_GUARD, LIVE_KEYS};
 
 #[cfg(test)]
 mod aero_tests;

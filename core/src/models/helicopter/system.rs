@@ -25,6 +25,10 @@ pub const LAG_GUARD: f64 = 85.0 * PI / 180.0;
 /// left every physical range (real hinges have stops well inside it), e.g. blades spinning
 /// through full turns about their lag hinges in ground resonance.
 pub const HINGE_GUARD: f64 = 90.0 * PI / 180.0;
+/// The words with which the hinge guard's message turns to its guess of a cause (a spring or
+/// damper too weak), a guess that holds for a step small enough for the model:
+/// `analysis::stop_message` leaves the guess out where the step explains the stop.
+pub const HINGE_GUARD_GUESS: &str = " motion grew without bound: ";
 
 /// The helicopter section of scenario `s`, or an error naming the model it builds instead.
 pub(crate) fn helicopter_params(s: &Scenario) -> Result<&HelicopterParams, ScenarioError> {
@@ -447,8 +451,8 @@ impl Helicopter {
                     return Err(SystemError(format!(
                         "blade {} of the {name} rotor: the {motion} angle reached {:.0}°, beyond \
                          the ±{:.0}° any real hinge allows (a real blade meets its stops or \
-                         breaks first), so the run stops here. The {motion} motion grew \
-                         without bound: {cause}",
+                         breaks first), so the run stops here. The {motion}\
+                         {HINGE_GUARD_GUESS}{cause}",
                         i + 1,
                         angle.to_degrees(),
                         HINGE_GUARD.to_degrees(),
