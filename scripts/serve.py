@@ -3,7 +3,9 @@
 a file with an up-to-date precompressed copy beside it (NAME.br or NAME.gz, which
 scripts/build_web.sh writes for the wasm and its JS) is sent compressed to a browser that accepts
 that encoding (Content-Encoding, Vary: Accept-Encoding): the wasm download is then about a third
-of its size. Prints "serving on PORT" once it listens (PORT 0 picks a free one)."""
+of its size. With --prefix /rotorlab/ the folder is served under that path only, as a static host
+serves a project page (https://USER.github.io/rotorlab/). Prints "serving on PORT" once it
+listens (PORT 0 picks a free one)."""
 
 import argparse
 import functools
@@ -13,6 +15,7 @@ import sys
 
 
 class Handler(http.server.SimpleHTTPRequestHandler):
+    prefix = "/"
     extensions_map = {
         **http.server.SimpleHTTPRequestHandler.extensions_map,
         ".wasm": "application/wasm",
@@ -29,6 +32,16 @@ class Handler(http.server.SimpleHTTPRequestHandler):
         return out
 
     def send_head(self):
+        if not self.path.startswith(self.prefix):
+            if self.path + "/" == self.prefix:
+                # The project page's address without its slash: where a static host sends it.
+                self.send_response(301)
+                self.send_header("Location", self.prefix)
+                self.end_headers()
+                return None
+            self.send_error(404, "outside the served prefix")
+            return None
+        self.path = "/" + self.path[len(self.prefix):]
         path = self.translate_path(self.path)
         if os.path.isfile(path):
             accepted = self.accepted()
@@ -54,8 +67,11 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--port", type=int, default=8080)
     parser.add_argument("--directory", default="www")
+    parser.add_argument("--prefix", default="/", help="URL path the folder is served under")
     args = parser.parse_args()
-    handler = functools.partial(Handler, directory=args.directory)
+    prefix = "/" + args.prefix.strip("/") + "/" if args.prefix.strip("/") else "/"
+    handler = functools.partial(type("PrefixHandler", (Handler,), {"prefix": prefix}),
+                                directory=args.directory)
     server = http.server.ThreadingHTTPServer(("127.0.0.1", args.port), handler)
     print(f"serving on {server.server_address[1]}", flush=True)
     try:

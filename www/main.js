@@ -82,4 +82,15 @@ async function boot() {
   }
 }
 
+// The deployable site (scripts/build_site.sh) marks its page data-offline="yes" and ships a
+// service worker that keeps its files for offline use; the development build (www/) has none.
+function registerOffline() {
+  if (document.documentElement.dataset.offline !== "yes" || !("serviceWorker" in navigator)) return;
+  navigator.serviceWorker.register("./sw.js").catch((err) => {
+    // Not fatal: the page works online without it (e.g. a file:// or http://LAN address).
+    console.warn("RotorLab works online only here: the offline copy could not be set up:", err);
+  });
+}
+
+registerOffline();
 boot();

@@ -517,15 +517,82 @@ async function testCompressedServe(figures) {
   }
 }
 
+// The deployable site (scripts/build_site.sh writes dist/) from a sub-path, as a project page
+// is served: it starts, fetches only content-hashed files under that path (compressed), and,
+// after the first visit, opens again with the server gone (its service worker's copy).
+async function testDist(figures) {
+  console.log("\n# dist/: the static site from a sub-path, then offline");
+  const dist = path.resolve(here, "../../dist");
+  if (!fs.existsSync(path.join(dist, "index.html"))) {
+    check(false, "dist/ exists (scripts/build_site.sh writes it)");
+    return;
+  }
+  const proc = spawn("python3", [path.resolve(here, "../../scripts/serve.py"), "--port", "0", "--directory", dist, "--prefix", "/rotorlab/"], { stdio: ["ignore", "pipe", "pipe"] });
+  let alive = true;
+  proc.on("exit", () => { alive = false; });
+  try {
+    const port = await new Promise((resolve, reject) => {
+      let out = "";
+      proc.stdout.on("data", (d) => { out += d; const m = out.match(/serving on (\d+)/); if (m) resolve(Number(m[1])); });
+      proc.on("exit", (code) => reject(new Error(`serve.py exited with ${code}`)));
+      setTimeout(() => reject(new Error("serve.py did not start within 10 s")), 10_000);
+    });
+    const site = `http://127.0.0.1:${port}/rotorlab/`;
+    const { context } = await launch(BACKENDS[0].flags);
+    try {
+      const page = await context.newPage();
+      const log = recordConsole(page);
+      const responses = [];
+      page.on("response", (r) => responses.push(r));
+      await page.goto(`${site}#lesson=spinup`, { waitUntil: "load" });
+      const st = await waitReady(page);
+      check(!st.pageError && st.lesson === "spinup", `dist/ from the sub-path /rotorlab/: the page starts (${st.pageError || st.lesson})`, log.join("\n"));
+      const urls = responses.map((r) => r.url());
+      const outside = urls.filter((u) => !u.startsWith(site) && !u.startsWith("data:"));
+      const failed = responses.filter((r) => r.status() >= 400).map((r) => `${r.status()} ${r.url()}`);
+      check(outside.length === 0 && failed.length === 0, `dist/: every request stays under the sub-path and succeeds (${urls.length} requests)`, [...outside, ...failed].join("\n"));
+      const wasm = responses.find((r) => /\/pkg\/rotorlab_web_bg\.[0-9a-f]{12}\.wasm$/.test(r.url()));
+      const hashed = ["main", "style", "rotorlab_web"].every((n) => urls.some((u) => new RegExp(`/${n}\\.[0-9a-f]{12}\\.(js|css)$`).test(u)));
+      const encoding = wasm ? (wasm.headers()["content-encoding"] || "none") : "no response";
+      check(!!wasm && hashed && /^(br|gzip)$/.test(encoding), `dist/: the wasm, the scripts and the styles have content-hashed names, the wasm comes ${encoding}-compressed`);
+      const controlled = await page.evaluate(async () => {
+        const reg = await Promise.race([navigator.serviceWorker.ready, new Promise((r) => setTimeout(() => r(null), 30_000))]);
+        return !!(reg && reg.active);
+      });
+      check(controlled, "dist/: its service worker is active after the first visit");
+      proc.kill();
+      await new Promise((r) => setTimeout(r, 500));
+      await context.setOffline(true);
+      const t0 = Date.now();
+      await page.reload({ waitUntil: "load" });
+      const again = await waitReady(page);
+      figures["dist/: offline reload to first frame (ms)"] = Date.now() - t0;
+      check(!alive && !again.pageError && again.lesson === "spinup" && again.frames > 3,
+        `dist/: with the server stopped and the browser offline, the page opens again from its offline copy (${again.pageError || again.lesson})`, log.join("\n"));
+      check(log.filter(isError).length === 0, "dist/: no console errors", log.join("\n"));
+    } finally {
+      await context.close();
+    }
+  } catch (err) {
+    check(false, `dist/: ${err.message}`);
+  } finally {
+    if (alive) proc.kill();
+  }
+}
+
 const server = await serve();
 const base = `http://127.0.0.1:${server.address().port}`;
 const figures = {};
-await testCompressedServe(figures);
-await testGolden(base, figures);
-for (const backend of BACKENDS) await testBackend(base, backend, figures);
-await testPageMessages(base);
-await testLessons(base, figures);
-await testPhone(base);
+// BROWSER_ONLY=dist,lessons runs only those groups (while working on one; the test command runs all).
+const only = process.env.BROWSER_ONLY ? process.env.BROWSER_ONLY.split(",") : null;
+const want = (name) => !only || only.includes(name);
+if (want("serve")) await testCompressedServe(figures);
+if (want("dist")) await testDist(figures);
+if (want("golden")) await testGolden(base, figures);
+if (want("backends")) for (const backend of BACKENDS) await testBackend(base, backend, figures);
+if (want("messages")) await testPageMessages(base);
+if (want("lessons")) await testLessons(base, figures);
+if (want("phone")) await testPhone(base);
 server.close();
 const wasm = path.join(root, "pkg", "rotorlab_web_bg.wasm");
 if (fs.existsSync(wasm)) figures["wasm size (bytes)"] = fs.statSync(wasm).size;
