@@ -12,7 +12,7 @@ import path from "node:path";
 import { spawn } from "node:child_process";
 import { fileURLToPath } from "node:url";
 import { PNG } from "pngjs";
-import { BASE_FLAGS, serve, launch, recordConsole, isError, waitReady, status, median } from "./harness.mjs";
+import { BASE_FLAGS, serve, launch, recordConsole, isError, waitReady, status, median, startRun } from "./harness.mjs";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const root = path.resolve(here, "../../www");
@@ -96,6 +96,8 @@ async function testBackend(base, backend, figures) {
     const a = analyseRegion(shot, view);
     check(a.dominantFraction < 0.98 && a.distinct > 20, `${backend.name}: 3D view is not one flat colour (dominant ${(100 * a.dominantFraction).toFixed(1)} %, ${a.distinct} colours)`);
     check(a.bladeLike > 200, `${backend.name}: 3D view holds blade pixels (${a.bladeLike} coloured pixels)`);
+    check(st.waiting_to_start && st.paused && st.sim_time === 0, `${backend.name}: the lesson opens paused at t = 0 with its Start button (t = ${st.sim_time}, paused ${st.paused})`);
+    await startRun(page);
 
     const cpu = [];
     for (let i = 0; i < 20; i++) { cpu.push((await status(page)).frame_cpu_ms); await page.waitForTimeout(50); }
@@ -197,15 +199,18 @@ async function testPageMessages(base) {
   }
 }
 
-async function openLesson(context, base, fragment, log) {
+// Opens the link `fragment` in a new page of `context`; with `start` (the default) presses the
+// lesson's Start button (a lesson opens paused at t = 0). `opened` is the status before that.
+async function openLesson(context, base, fragment, log, { start = true } = {}) {
   const page = await context.newPage();
   const lines = log || [];
   page.on("console", (m) => lines.push(`[console.${m.type()}] ${m.text()}`));
   page.on("pageerror", (e) => lines.push(`[pageerror] ${e.message}`));
   await page.goto(`${base}/#${fragment}`, { waitUntil: "load" });
-  const st = await waitReady(page);
-  if (st.pageError) throw new Error(`page error: ${st.pageError}\n${lines.join("\n")}`);
-  return { page, lines };
+  const opened = await waitReady(page);
+  if (opened.pageError) throw new Error(`page error: ${opened.pageError}\n${lines.join("\n")}`);
+  if (start) await startRun(page);
+  return { page, lines, opened };
 }
 
 async function waitFor(page, what, predicate, timeoutMs = 120_000) {
@@ -248,10 +253,12 @@ async function testLessons(base, figures) {
   const lessons = ["spinup", "offset", "lag-cg", "modes", "ground-resonance", "trms-pid", "trms-coupling", "quad-mixing", "quad-altitude", "quad-mission", "thrust", "forward-flapping", "base-loads"];
   try {
     for (const id of lessons) {
-      const { page, lines } = await openLesson(context, base, `lesson=${id}`);
+      const { page, lines, opened } = await openLesson(context, base, `lesson=${id}`);
       try {
         const st0 = await status(page);
         check(st0.lesson === id, `${id}: lesson opens (${st0.preset}, tab ${st0.tab})`);
+        check(opened.waiting_to_start && opened.sim_time === 0 && !opened.explain_shown && opened.tabs.length < 5,
+          `${id}: opens paused at t = 0, the explanation hidden, its own ${opened.tabs.length} tab(s): ${opened.tabs.join(", ")}`);
         await page.waitForTimeout(3000);
         const cpu = [], fps0 = (await status(page)).frames, t0 = Date.now(), sim0 = (await status(page)).sim_time;
         for (let i = 0; i < 20; i++) { cpu.push((await status(page)).frame_cpu_ms); await page.waitForTimeout(100); }
@@ -260,6 +267,20 @@ async function testLessons(base, figures) {
         figures[`${id}: app CPU per frame median / p95 (ms)`] = `${median(cpu).toFixed(2)} / ${percentile(cpu, 0.95).toFixed(2)}`;
         figures[`${id}: frames per second (SwiftShader)`] = +((st.frames - fps0) / wall).toFixed(1);
         figures[`${id}: real-time factor at 1x`] = +((st.sim_time - sim0) / wall).toFixed(2);
+        if (id === "spinup") {
+          // SwiftShader draws a few frames per second: the page says so and offers "Lighter".
+          check(st.fps > 0 && st.fps < 200 && (st.fps < 15 ? st.slow_offer : st.fps > 25 ? !st.slow_offer : true), `spinup: the top bar's frame rate (${st.fps.toFixed(1)} fps) and the lighter mode's offer (${st.slow_offer})`);
+          await clickWidget(page, "light");
+          await page.waitForTimeout(2000);
+          const l0 = await status(page), lt = Date.now();
+          await page.waitForTimeout(4000);
+          const l1 = await status(page);
+          const lightFps = (l1.frames - l0.frames) / ((Date.now() - lt) / 1000);
+          figures["spinup: frames per second, normal / lighter (SwiftShader)"] = `${((st.frames - fps0) / wall).toFixed(1)} / ${lightFps.toFixed(1)}`;
+          await page.screenshot({ path: path.join(outDir, "lesson-spinup-lighter.png") });
+          check(l1.light && l1.sim_time > l0.sim_time, `spinup: "Lighter" draws the lighter page and it runs (${lightFps.toFixed(1)} fps)`);
+          await clickWidget(page, "light");
+        }
         check(st.sim_time > sim0 && !st.last_error, `${id}: runs (t = ${st.sim_time.toFixed(2)} s)`, st.last_error || "");
         const view = await drawsIn(page, id, "view3d", `lesson-${id}.png`);
         check(view.dominantFraction < 0.98 && view.bladeLike > 200, `${id}: 3D view draws (${view.bladeLike} coloured px)`);

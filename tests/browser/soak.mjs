@@ -9,7 +9,7 @@
 //      run, memory that keeps growing (wasm memory grown after the first quarter, or a JS heap
 //      slope above 1 MB/min) or a frame time that grows (last quarter's median CPU per frame above
 //      1.5× the second quarter's). Prints the figures.
-import { BASE_FLAGS, serve, launch, recordConsole, isError, waitReady, status, median, slope } from "./harness.mjs";
+import { BASE_FLAGS, serve, launch, recordConsole, isError, waitReady, status, median, slope, startRun } from "./harness.mjs";
 
 const MINUTES = Number(process.env.SOAK_MINUTES || 10);
 const SAMPLE_S = 20;
@@ -43,6 +43,7 @@ async function badLinks(context, base) {
     try {
       await page.goto(`${base}/#${fragment}`, { waitUntil: "load" });
       const st = await waitReady(page);
+      await startRun(page);
       await page.waitForTimeout(1500);
       const later = await status(page);
       const message = later.last_error || st.last_error || "";
@@ -68,6 +69,7 @@ async function soak(context, base) {
   await page.goto(`${base}/#lesson=spinup&speed=max&run.duration=90000`, { waitUntil: "load" });
   const first = await waitReady(page);
   check(!first.pageError, "the page starts", first.pageError || "");
+  await startRun(page);
   const rows = [];
   const t0 = Date.now();
   while ((Date.now() - t0) / 60_000 < MINUTES) {

@@ -28,9 +28,45 @@ fn harness(fragment: &str) -> Harness<'static, RotorLabApp> {
         })
 }
 
+/// The app on the link `fragment`, started: a lesson opens paused at t = 0, and this presses
+/// its Play.
+fn playing(fragment: &str) -> Harness<'static, RotorLabApp> {
+    let mut h = harness(fragment);
+    h.run_steps(1);
+    assert!(h.state().waiting_to_start(), "opens paused at t = 0");
+    h.get_by_label("Play").click();
+    h.run_steps(1);
+    assert!(!h.state().paused());
+    h
+}
+
+/// A lesson opens paused at t = 0 with one start (the top bar's Play, or the button over the 3D
+/// view): it waits however long the student reads, starts on the click, and the next lesson
+/// opens paused again.
+#[test]
+fn a_lesson_opens_paused_and_starts_on_one_click() {
+    let mut h = harness("");
+    h.run_steps(30);
+    assert!(h.state().paused() && h.state().sim_time() == 0.0);
+    assert!(h.state().waiting_to_start());
+    h.get_by_label("Start the run").click();
+    h.run_steps(10);
+    assert!(!h.state().paused() && h.state().sim_time() > 0.0);
+    assert!(
+        h.query_by_label("Start the run").is_none(),
+        "the start button goes once the run has started"
+    );
+    h.get_by_label("Lesson").click();
+    h.run_steps(2);
+    h.get_by_label(Lesson::from_id("modes").unwrap().title())
+        .click();
+    h.run_steps(5);
+    assert!(h.state().waiting_to_start(), "the next lesson opens paused");
+}
+
 #[test]
 fn pause_play_step_and_reset_drive_simulated_time() {
-    let mut h = harness("");
+    let mut h = playing("");
     h.run_steps(10);
     let t_running = h.state().sim_time();
     assert!(t_running > 0.0, "time runs from the start");
@@ -77,7 +113,7 @@ fn tab_to(h: &mut Harness<'static, RotorLabApp>, label: &str) {
 
 #[test]
 fn the_top_bar_works_from_the_keyboard_alone() {
-    let mut h = harness("");
+    let mut h = playing("");
     h.run_steps(3);
     tab_to(&mut h, "Pause");
     h.key_press(egui::Key::Enter);
@@ -124,7 +160,7 @@ fn the_top_bar_works_from_the_keyboard_alone() {
 
 #[test]
 fn keyboard_space_toggles_pause_and_r_resets() {
-    let mut h = harness("");
+    let mut h = playing("");
     h.run_steps(5);
     h.key_press(egui::Key::Space);
     h.run_steps(2);
@@ -191,7 +227,7 @@ fn out_of_range_typed_entry_is_refused_with_a_reason() {
 
 #[test]
 fn shortcut_keys_typed_into_an_entry_stay_in_the_entry() {
-    let mut h = harness("");
+    let mut h = playing("");
     h.run_steps(20);
     let (role, label) = (egui::accesskit::Role::TextInput, "Rotor speed Ω (rad/s)");
     h.get_by_role_and_label(role, label).focus();
@@ -240,13 +276,9 @@ fn bad_link_falls_back_to_the_default_with_a_notice() {
 /// the side panel), as well as in the page's notice.
 #[test]
 fn a_run_past_the_physical_range_stops_with_the_reason_over_the_view() {
-    let mut h = harness(
+    let mut h = playing(
         "lesson=ground-resonance&preset=hammond-gr&speed=10&rotor.lag.damping=0&rotor.speed.omega_set=27",
     );
-    h.run_steps(2);
-    if h.state().paused() {
-        h.get_by_label("Play").click();
-    }
     // About 7 s of simulated time at 10× and 1/60 s a frame: 42 frames; allow ten times that.
     for _ in 0..420 {
         h.run_steps(1);
@@ -274,7 +306,7 @@ fn a_run_past_the_physical_range_stops_with_the_reason_over_the_view() {
 /// did nothing once the run was complete).
 #[test]
 fn play_after_the_end_runs_again() {
-    let mut h = harness("lesson=spinup&speed=10&run.duration=0.5");
+    let mut h = playing("lesson=spinup&speed=10&run.duration=0.5");
     for _ in 0..200 {
         h.run_steps(1);
         if h.state().run_complete() {
@@ -337,7 +369,7 @@ fn notices_show_in_a_banner_until_dismissed() {
 /// picker, then holding the up arrow pitches the nose down and the vehicle flies forward (+x).
 #[test]
 fn a_quadrotor_flies_forward_on_the_up_arrow_in_manual_flight() {
-    let mut h = harness("#lesson=quad-mixing");
+    let mut h = playing("#lesson=quad-mixing");
     h.run_steps(2);
     h.get_by_label("Controller").click();
     h.run_steps(2);
@@ -377,7 +409,7 @@ fn a_quadrotor_flies_forward_on_the_up_arrow_in_manual_flight() {
 /// with the point named.
 #[test]
 fn typed_waypoints_become_the_mission() {
-    let mut h = harness("#lesson=quad-mixing");
+    let mut h = playing("#lesson=quad-mixing");
     h.run_steps(2);
     let (role, label) = (egui::accesskit::Role::TextInput, WAYPOINTS);
     let type_in = |h: &mut Harness<'static, RotorLabApp>, text: &str| {
@@ -418,8 +450,9 @@ const WAYPOINTS: &str = "Waypoints x, y, z (m), ';' between points:";
 /// again from t = 0.
 #[test]
 fn inflow_picker_switches_the_rotor_to_pitt_peters() {
-    let mut h = harness("lesson=forward-flapping&speed=max");
+    let mut h = playing("lesson=forward-flapping&speed=max");
     h.run_steps(20);
+    assert!(h.state().sim_time() > 0.1);
     assert!(h.state().channel("rotor_inflow").is_some());
     assert!(h.state().channel("rotor_inflow_lat").is_none());
     h.get_by_label("Inflow").click();
@@ -437,4 +470,169 @@ fn inflow_picker_switches_the_rotor_to_pitt_peters() {
         "{}",
         h.state().url_fragment()
     );
+}
+
+/// "One idea per screen": a lesson shows its own plot tabs; "More views…" adds the others (and
+/// takes them away again), and the next lesson starts with its own again.
+#[test]
+fn a_lesson_shows_its_own_tabs_and_more_on_request() {
+    let mut h = harness("lesson=spinup");
+    h.run_steps(2);
+    assert!(h.query_by_label("Spectrogram").is_some());
+    assert!(h.query_by_label("Time history").is_some());
+    assert!(h.query_by_label("Stability").is_none(), "not this lesson's");
+    h.get_by_label("More views…").click();
+    h.run_steps(2);
+    h.get_by_label("Stability").click();
+    h.run_steps(2);
+    assert_eq!(h.state().tab().title(), "Stability");
+    h.get_by_label("Fewer views").click();
+    h.run_steps(2);
+    // The open tab stays offered; the other extra ones go.
+    assert!(h.query_by_label("Stability").is_some());
+    assert!(h.query_by_label("Fan diagram").is_none());
+}
+
+/// The lesson's explanation waits for the student: the side panel shows Predict and Try, and
+/// Explain after a click; the next lesson hides it again.
+#[test]
+fn the_explanation_comes_after_the_try() {
+    let mut h = harness("lesson=spinup");
+    h.run_steps(2);
+    let explain = Lesson::from_id("spinup").unwrap().text()[2];
+    let words = prefix(&explain["Explain: ".len()..], 40);
+    assert!(
+        h.query_by_label_contains(&words).is_none(),
+        "hidden at first"
+    );
+    h.get_by_label("Explain: show the explanation").click();
+    h.run_steps(2);
+    h.get_by_label_contains(&words);
+    h.get_by_label("Lesson").click();
+    h.run_steps(2);
+    h.get_by_label(Lesson::from_id("offset").unwrap().title())
+        .click();
+    h.run_steps(2);
+    assert!(h.query_by_label("Explain: show the explanation").is_some());
+}
+
+/// The top bar shows the frame rate; "Lighter" turns the lighter drawing on and off.
+#[test]
+fn the_frame_rate_shows_and_the_lighter_mode_toggles() {
+    let mut h = harness("lesson=spinup");
+    h.run_steps(30);
+    // The harness steps at 60 frames per second.
+    h.get_by_label_contains("60 fps");
+    assert!(!h.state().light());
+    h.get_by_label("Lighter").click();
+    h.run_steps(2);
+    assert!(h.state().light());
+    h.get_by_label("Lighter").click();
+    h.run_steps(2);
+    assert!(!h.state().light());
+}
+
+/// "For teachers" shows the lesson's goals and questions with their answers, and saves the
+/// printable worksheet (the student's without the answers, the teacher's with them).
+#[test]
+fn the_teacher_panel_saves_the_worksheets() {
+    use std::cell::RefCell;
+    use std::rc::Rc;
+    let saved: Rc<RefCell<Vec<(String, String)>>> = Rc::default();
+    let sink = saved.clone();
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 2400.0))
+        .with_step_dt(1.0 / 60.0)
+        .build_eframe(move |cc| {
+            let sink = sink.clone();
+            RotorLabApp::new(
+                cc,
+                AppOptions {
+                    url_fragment: "lesson=ground-resonance".to_owned(),
+                    url_sink: None,
+                    clock_ms: Box::new(|| 0.0),
+                    save_file: Some(Box::new(move |name, bytes| {
+                        let text = String::from_utf8(bytes.to_vec()).map_err(|e| e.to_string())?;
+                        sink.borrow_mut().push((name.to_owned(), text));
+                        Ok(name.to_owned())
+                    })),
+                },
+            )
+        });
+    h.run_steps(2);
+    h.get_by_label("For teachers").click();
+    h.run_steps(2);
+    let notes = &Lesson::from_id("ground-resonance").unwrap().spec().teacher;
+    let (question, answer) = notes.questions[0];
+    h.get_by_label_contains(&prefix(question, 30));
+    h.get_by_label("Worksheet").click();
+    h.run_steps(2);
+    h.get_by_label("Worksheet with answers").click();
+    h.run_steps(2);
+    let saved = saved.borrow();
+    assert_eq!(
+        saved.len(),
+        2,
+        "{:?}",
+        saved.iter().map(|s| &s.0).collect::<Vec<_>>()
+    );
+    let (name, student) = &saved[0];
+    assert_eq!(name, "rotorlab-worksheet-ground-resonance.html");
+    assert!(student.starts_with("<!DOCTYPE html>") && student.contains("#lesson=ground-resonance"));
+    assert!(
+        !student.contains(&prefix(answer, 30)),
+        "no answers on the student's sheet"
+    );
+    let (name, teacher) = &saved[1];
+    assert_eq!(name, "rotorlab-worksheet-ground-resonance-answers.html");
+    assert!(teacher.contains("Expected answers"));
+}
+
+/// The first `n` characters of `text`.
+fn prefix(text: &str, n: usize) -> String {
+    text.chars().take(n).collect()
+}
+
+/// Every lesson's side panel draws with everything a student or teacher can open (the
+/// explanation, the teacher's notes): every character of every text has a glyph (a missing
+/// glyph is a panic in egui, a dead page in the browser).
+#[test]
+fn every_lesson_panel_draws_with_everything_open() {
+    for lesson in Lesson::all() {
+        let mut h = Harness::builder()
+            .with_size(egui::vec2(1280.0, 3000.0))
+            .with_step_dt(1.0 / 60.0)
+            .build_eframe(move |cc| {
+                RotorLabApp::new(
+                    cc,
+                    AppOptions {
+                        url_fragment: format!("lesson={}", lesson.id()),
+                        url_sink: None,
+                        clock_ms: Box::new(|| 0.0),
+                        save_file: None,
+                    },
+                )
+            });
+        h.run_steps(2);
+        h.get_by_label("Explain: show the explanation").click();
+        h.run_steps(2);
+        h.get_by_label("For teachers").click();
+        h.run_steps(3);
+        let notes = &lesson.spec().teacher;
+        h.get_by_label_contains(&prefix(notes.goals, 30));
+        for (q, _) in notes.questions {
+            h.get_by_label_contains(&prefix(q, 30));
+        }
+        // Every tab the lesson offers draws too (with "More views…", where there are more).
+        if let Some(more) = h.query_by_label("More views…") {
+            more.click();
+            h.run_steps(2);
+        }
+        for tab in rotorlab_web::lesson::Tab::ALL {
+            if let Some(node) = h.query_by_label(tab.title()) {
+                node.click();
+                h.run_steps(2);
+            }
+        }
+    }
 }

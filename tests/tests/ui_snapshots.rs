@@ -39,11 +39,29 @@ fn harness_saving(
         })
 }
 
+/// Presses Play on a lesson that waits at t = 0 (lessons open paused).
+fn start(h: &mut Harness<'static, RotorLabApp>) {
+    h.run_steps(1);
+    assert!(h.state().waiting_to_start());
+    h.get_by_label("Play").click();
+    h.run_steps(1);
+}
+
+/// A lesson as it opens: paused at t = 0, the start button over the 3D view, the explanation
+/// hidden behind its button, the lesson's own tabs.
+#[test]
+fn a_lesson_as_it_opens_matches_its_snapshot() {
+    let mut h = harness("lesson=spinup");
+    h.run_steps(20);
+    h.snapshot("opening-spinup");
+}
+
 #[test]
 fn every_lesson_window_matches_its_snapshot() {
     let mut failures = Vec::new();
     for lesson in Lesson::all() {
         let mut h = harness(&format!("lesson={}", lesson.id()));
+        start(&mut h);
         h.run_steps(20);
         if let Err(e) = h.try_snapshot(format!("lesson-{}", lesson.id())) {
             failures.push(format!("{lesson:?}: {e}"));
@@ -55,6 +73,7 @@ fn every_lesson_window_matches_its_snapshot() {
 /// Opens the link `fragment`, lets it run `steps` frames and clicks the tab titled `tab`.
 fn link_on_tab(fragment: &str, steps: usize, tab: &str) -> Harness<'static, RotorLabApp> {
     let mut h = harness(fragment);
+    start(&mut h);
     h.run_steps(steps);
     h.get_by_label(tab).click();
     h.run_steps(10);
@@ -116,6 +135,7 @@ fn a_stopped_run_matches_its_snapshot() {
     let mut h = harness(
         "lesson=ground-resonance&preset=hammond-gr&speed=10&rotor.lag.damping=0&rotor.speed.omega_set=27",
     );
+    start(&mut h);
     h.run_steps(120);
     assert!(h.state().last_error().is_some(), "the run stopped");
     h.snapshot("stopped-ground-resonance");
@@ -153,6 +173,7 @@ fn save_with(button: &str) -> SavedPng {
         Ok(name.to_owned())
     });
     let mut h = harness_saving("lesson=spinup", Some(saver));
+    start(&mut h);
     h.run_steps(20);
     h.get_by_label(button).click();
     h.run_steps(1);

@@ -111,7 +111,21 @@ pub struct RotorLabApp {
     pub(crate) plot_export: PlotExport,
     /// "Trim now": the main rotor's trim, run a slice per frame.
     pub(crate) trim: crate::helicopter::trim_panel::TrimPanel,
+    /// Whether the plot tabs beyond the lesson's own are shown ("More views").
+    pub(crate) all_tabs: bool,
+    /// Whether the lesson's "Explain" step is shown (after the student has tried).
+    pub(crate) explain_shown: bool,
+    /// The page's frame rate, and whether it has been slow.
+    pub(crate) frame_rate: crate::frame_rate::FrameRate,
+    /// Lighter drawing for slow machines: a 3D image of half the resolution, plot lines of at
+    /// most [`LIGHT_PLOT_POINTS`] points.
+    pub(crate) light: bool,
 }
+
+/// Most points a time-history line is drawn with in the lighter mode.
+pub(crate) const LIGHT_PLOT_POINTS: usize = 800;
+/// The 3D view's resolution in the lighter mode, as a fraction of its size on screen.
+pub(crate) const LIGHT_3D_SCALE: f32 = 0.5;
 
 impl RotorLabApp {
     /// Builds the app; registers the 3D renderer when eframe runs on wgpu.
@@ -153,7 +167,8 @@ impl RotorLabApp {
         notices.extend(problems);
         let mut app = Self {
             session,
-            paused: false,
+            // A lesson opens paused at t = 0: the student reads the prediction, then starts.
+            paused: true,
             speed: speed_index(url.speed),
             real_time_factor: 0.0,
             tab: url.lesson.tabs()[0],
@@ -191,6 +206,10 @@ impl RotorLabApp {
             debug_panic: url.debug_panic,
             plot_export: PlotExport::default(),
             trim: Default::default(),
+            all_tabs: false,
+            explain_shown: false,
+            frame_rate: Default::default(),
+            light: false,
         };
         app.lesson_views();
         if !app.notices.is_empty() {
@@ -206,6 +225,8 @@ impl RotorLabApp {
     pub(crate) fn lesson_views(&mut self) {
         let lesson = self.session.lesson;
         self.tab = lesson.tabs()[0];
+        self.all_tabs = false;
+        self.explain_shown = false;
         self.views.time_plot = TimePlot::new(lesson.plotted_channels());
         let blades = self
             .session
@@ -246,6 +267,7 @@ impl RotorLabApp {
     pub(crate) fn open_lesson(&mut self, lesson: Lesson) {
         let (session, problems) = Session::open(lesson, lesson.preset(), &[]);
         self.session = session;
+        self.paused = true;
         self.report(problems);
         self.lesson_views();
     }
@@ -254,10 +276,15 @@ impl RotorLabApp {
     pub(crate) fn open_preset(&mut self, preset: &str) {
         let (session, problems) = Session::open(self.session.lesson, preset, &[]);
         self.session = session;
+        self.paused = true;
         self.report(problems);
-        let tab = self.tab;
+        // Another preset of the same lesson is a comparison: the views stay as the student set
+        // them (the open tab, the spectrogram's colour scale).
+        let (tab, all_tabs, explain_shown) = (self.tab, self.all_tabs, self.explain_shown);
+        let scale = self.views.spectrogram.scale;
         self.lesson_views();
-        self.tab = tab;
+        (self.tab, self.all_tabs, self.explain_shown) = (tab, all_tabs, explain_shown);
+        self.views.spectrogram.scale = scale;
     }
 
     pub(crate) fn report(&mut self, problems: Vec<String>) {
@@ -295,6 +322,35 @@ impl RotorLabApp {
         } else {
             self.paused = !self.paused;
         }
+    }
+
+    /// Whether the run waits at t = 0 for its first Play (a lesson opens so).
+    pub fn waiting_to_start(&self) -> bool {
+        self.paused
+            && self
+                .session
+                .runner()
+                .is_ok_and(|r| r.time() == 0.0 && r.stopped().is_none())
+    }
+
+    /// The plot tabs offered: the lesson's own (in its order), then, with "More views", the
+    /// others that suit the model; the open tab always.
+    pub(crate) fn shown_tabs(&self) -> Vec<Tab> {
+        let bladed = self.session.scenario().helicopter().is_some();
+        let own = self.session.lesson.tabs();
+        let mut tabs: Vec<Tab> = own.to_vec();
+        for tab in Tab::ALL {
+            let suits = bladed || !tab.needs_bladed_rotor();
+            if !tabs.contains(&tab) && suits && (self.all_tabs || tab == self.tab) {
+                tabs.push(tab);
+            }
+        }
+        tabs
+    }
+
+    /// Whether the lighter drawing mode is on.
+    pub fn light(&self) -> bool {
+        self.light
     }
 
     /// Whether the run reached its duration (and did not stop on an error).
@@ -626,6 +682,16 @@ impl RotorLabApp {
             last_error: self.last_error.clone(),
             frame_cpu_ms: self.frame_cpu_ms,
             sim_cpu_ms: self.sim_cpu_ms,
+            fps: self.frame_rate.fps(),
+            light: self.light,
+            slow_offer: self.frame_rate.is_slow() && !self.light,
+            waiting_to_start: self.waiting_to_start(),
+            explain_shown: self.explain_shown,
+            tabs: self
+                .shown_tabs()
+                .iter()
+                .map(|t| t.title().to_owned())
+                .collect(),
             url_fragment: fragment,
             widgets: std::mem::take(&mut self.widgets),
         });
@@ -641,6 +707,8 @@ impl eframe::App for RotorLabApp {
         let start = (self.clock_ms)();
         let ctx = ui.ctx().clone();
         let dt = f64::from(ctx.input(|i| i.stable_dt));
+        self.frame_rate
+            .frame(f64::from(ctx.input(|i| i.unstable_dt)));
         self.plot_export.begin_frame(&ctx);
         self.keyboard(&ctx);
         self.advance(dt);
@@ -649,6 +717,7 @@ impl eframe::App for RotorLabApp {
         self.run_trim();
         self.update_mode_shape();
         self.views.spectrogram.set_top_speed(self.top_rotor_speed());
+        self.views.time_plot.max_points = self.light.then_some(LIGHT_PLOT_POINTS);
         if let Ok(r) = self.session.runner() {
             self.views.spectrogram.update(&ctx, r);
         }

@@ -13,6 +13,8 @@ const NARROW_TAB_HEIGHT: f32 = 480.0;
 
 const WARN: egui::Color32 = egui::Color32::from_rgb(235, 150, 60);
 const BAD: egui::Color32 = egui::Color32::from_rgb(240, 100, 80);
+/// The fill of the Play button while a run waits for its first start.
+const START_FILL: egui::Color32 = egui::Color32::from_rgb(40, 130, 70);
 
 impl RotorLabApp {
     /// Lays out the whole window.
@@ -72,8 +74,19 @@ impl RotorLabApp {
             } else {
                 "Play"
             };
+            // Waiting for its first Play, the button is the page's one call to action.
+            let button = if self.waiting_to_start() {
+                egui::Button::new(
+                    egui::RichText::new(label)
+                        .strong()
+                        .color(egui::Color32::WHITE),
+                )
+                .fill(START_FILL)
+            } else {
+                egui::Button::new(label)
+            };
             let r = ui
-                .button(label)
+                .add(button)
                 .on_hover_text("Space: play / pause (after the end: run again from t = 0)");
             if r.clicked() {
                 self.toggle_play();
@@ -114,11 +127,14 @@ impl RotorLabApp {
                         ui.label("run complete");
                     }
                 }
+                self.frame_rate_readout(ui);
                 return;
             }
             ui.monospace(format!("t = {t:7.3} s / {duration:.1} s"));
             ui.separator();
             ui.monospace(format!("{:5.1}× real time", self.real_time_factor));
+            ui.separator();
+            self.frame_rate_readout(ui);
             ui.separator();
             // The helicopter's rotor speed Ω; the twin rotor's main rotor speed ω_m; the
             // multirotor's rotor 1.
@@ -144,6 +160,31 @@ impl RotorLabApp {
                 }
             }
         });
+    }
+
+    /// Frames per second, and the lighter drawing mode: offered (highlighted) once the page has
+    /// drawn slowly for a few seconds, always available.
+    fn frame_rate_readout(&mut self, ui: &mut egui::Ui) {
+        let fps = self.frame_rate.fps();
+        let slow = self.frame_rate.is_slow();
+        let text = format!("{fps:4.0} fps");
+        if slow {
+            ui.colored_label(WARN, text)
+                .on_hover_text("The page draws slowly on this machine: try \"Lighter\"");
+        } else {
+            ui.monospace(text);
+        }
+        let mut light = self.light;
+        let label = if slow && !light {
+            egui::RichText::new("Lighter").color(WARN).strong()
+        } else {
+            egui::RichText::new("Lighter")
+        };
+        let r = ui.checkbox(&mut light, label).on_hover_text(
+            "Lighter drawing for slow machines: the 3D view at half resolution, plot lines with fewer points",
+        );
+        self.note_widget("light", r.rect);
+        self.light = light;
     }
 
     fn side_panel(&mut self, ui: &mut egui::Ui) {
@@ -179,12 +220,24 @@ impl RotorLabApp {
             self.open_preset(&preset);
         }
         ui.add_space(4.0);
-        for (head, text) in ["Predict", "Try", "Explain"]
-            .into_iter()
-            .zip(self.session.lesson.text())
-        {
+        // Predict and Try first; the explanation waits until the student has tried.
+        let [predict, try_it, explain] = self.session.lesson.text();
+        let body = |text: &'static str| text.split_once(": ").map_or(text, |(_, rest)| rest);
+        for (head, text) in [("Predict", predict), ("Try", try_it)] {
             ui.label(egui::RichText::new(head).strong());
-            ui.label(text.split_once(": ").map_or(text, |(_, rest)| rest));
+            ui.label(body(text));
+        }
+        if self.explain_shown {
+            ui.label(egui::RichText::new("Explain").strong());
+            ui.label(body(explain));
+        } else {
+            let r = ui
+                .button("Explain: show the explanation")
+                .on_hover_text("After you have made your prediction and tried it");
+            self.note_widget("explain", r.rect);
+            if r.clicked() {
+                self.explain_shown = true;
+            }
         }
         ui.add_space(6.0);
         ui.horizontal(|ui| {
@@ -267,6 +320,43 @@ impl RotorLabApp {
         egui::CollapsingHeader::new("Export")
             .default_open(false)
             .show(ui, |ui| self.exports(ui));
+        let r = egui::CollapsingHeader::new("For teachers")
+            .default_open(false)
+            .show(ui, |ui| self.teacher_panel(ui));
+        self.note_widget("for-teachers", r.header_response.rect);
+    }
+
+    /// The lesson's goals, questions to ask with their expected answers, and its printable
+    /// worksheets (the student's, and the teacher's with the answers).
+    fn teacher_panel(&mut self, ui: &mut egui::Ui) {
+        use crate::worksheet::{self, Copy};
+        let lesson = self.session.lesson;
+        let notes = &lesson.spec().teacher;
+        ui.label(egui::RichText::new("Goals").strong());
+        ui.label(notes.goals);
+        ui.label(egui::RichText::new("Questions to ask").strong());
+        for (i, (q, a)) in notes.questions.iter().enumerate() {
+            ui.label(format!("{}. {q}", i + 1));
+            ui.label(egui::RichText::new(format!("Answer: {a}")).weak().italics());
+        }
+        ui.add_space(4.0);
+        ui.horizontal_wrapped(|ui| {
+            for (copy, text, name) in [
+                (Copy::Student, "Worksheet", "worksheet"),
+                (Copy::Teacher, "Worksheet with answers", "worksheet-answers"),
+            ] {
+                let r = ui
+                    .button(text)
+                    .on_hover_text("Saves a one-page HTML worksheet: open it and print it");
+                self.note_widget(name, r.rect);
+                if r.clicked() {
+                    let link = format!("#lesson={}", lesson.id());
+                    let page = worksheet::html(lesson, copy, &link);
+                    let result = self.save(&worksheet::file_name(lesson, copy), page.as_bytes());
+                    self.show_saved(result);
+                }
+            }
+        });
     }
 
     /// The main rotor's inflow model: none, uniform momentum, or Pitt–Peters' three states.
@@ -583,16 +673,34 @@ impl RotorLabApp {
         let width = ui.available_width();
         ui.allocate_ui(egui::vec2(width, height), |ui| self.view_3d(ui));
         let bladed = self.session.scenario().helicopter().is_some();
+        let shown = self.shown_tabs();
+        let others = Tab::ALL
+            .iter()
+            .filter(|t| bladed || !t.needs_bladed_rotor())
+            .count()
+            > self.session.lesson.tabs().len();
         let mut tabs_and_save = |ui: &mut egui::Ui| -> bool {
-            for &tab in Tab::ALL
-                .iter()
-                .filter(|t| bladed || !t.needs_bladed_rotor())
-            {
+            // The lesson's own views; the others one click away ("one idea per screen").
+            for &tab in &shown {
                 let r = ui.selectable_label(self.tab == tab, tab.title());
                 if r.clicked() {
                     self.tab = tab;
                 }
                 self.note_widget(&format!("tab:{}", tab.title()), r.rect);
+            }
+            if others {
+                let text = if self.all_tabs {
+                    "Fewer views"
+                } else {
+                    "More views…"
+                };
+                let r = ui
+                    .small_button(text)
+                    .on_hover_text("The views beyond this lesson's own");
+                if r.clicked() {
+                    self.all_tabs = !self.all_tabs;
+                }
+                self.note_widget("more-views", r.rect);
             }
             let mut save = |ui: &mut egui::Ui| {
                 let busy = self.plot_export.busy();
@@ -654,6 +762,14 @@ impl RotorLabApp {
         } else {
             view.ui(ui, &ctx);
         }
+        // A click on the fan or stability plot sets the rotor speed there.
+        let picked = self.views.stability.picked_speed.take();
+        let picked = picked.or(self.views.campbell.picked_speed.take());
+        if let Some(omega) = picked
+            && self.session.scenario().helicopter().is_some()
+        {
+            self.set_param("rotor.speed.omega_set", &format!("{omega}"));
+        }
     }
 
     fn view_3d(&mut self, ui: &mut egui::Ui) {
@@ -712,7 +828,13 @@ impl RotorLabApp {
                     self.scene.instances(poses, exaggeration, &mut instances);
                 }
             }
-            let ppp = ui.ctx().pixels_per_point();
+            // The lighter mode renders fewer pixels and lets the copy into the page scale them.
+            let scale = if self.light {
+                crate::app::LIGHT_3D_SCALE
+            } else {
+                1.0
+            };
+            let ppp = ui.ctx().pixels_per_point() * scale;
             let size_px = [
                 (rect.width() * ppp).round().max(1.0) as u32,
                 (rect.height() * ppp).round().max(1.0) as u32,
@@ -806,6 +928,24 @@ impl RotorLabApp {
             .runner()
             .ok()
             .and_then(|r| r.stopped().map(str::to_owned));
+        // A lesson opens paused: one clear start where the student looks.
+        if self.waiting_to_start() {
+            let r = ui.put(
+                egui::Rect::from_center_size(rect.center(), egui::vec2(200.0, 44.0)),
+                egui::Button::new(
+                    egui::RichText::new("Start the run")
+                        .size(18.0)
+                        .strong()
+                        .color(egui::Color32::WHITE),
+                )
+                .fill(START_FILL),
+            );
+            let r = r.on_hover_text("Or press Play in the top bar, or Space");
+            self.note_widget("start", r.rect);
+            if r.clicked() {
+                self.toggle_play();
+            }
+        }
         // The end of a run is visible where the student looks, with what to do next.
         if stopped.is_none() && self.run_complete() {
             let text = format!(

@@ -70,6 +70,50 @@ impl History {
             .collect()
     }
 
+    /// Like [`series`](Self::series), drawn with at most `max_points` points (≥ 2): the rows are
+    /// taken in buckets, and each bucket gives its lowest and its highest point in time order,
+    /// so an oscillation keeps its envelope instead of aliasing into a slower wave.
+    pub fn series_at_most(
+        &self,
+        x: usize,
+        y: usize,
+        x_min: f64,
+        max_points: usize,
+    ) -> Vec<[f64; 2]> {
+        let first = (0..self.len)
+            .find(|&i| self.row(i).is_some_and(|r| r[x] >= x_min))
+            .unwrap_or(self.len);
+        let n = self.len - first;
+        let buckets = (max_points / 2).max(1);
+        if n <= 2 * buckets {
+            return self.series(x, y, x_min);
+        }
+        let size = n.div_ceil(buckets);
+        let mut out = Vec::with_capacity(2 * buckets);
+        for start in (first..self.len).step_by(size) {
+            let rows = (start..(start + size).min(self.len)).filter_map(|i| self.row(i));
+            let (mut lo, mut hi) = ([0.0, f64::INFINITY], [0.0, f64::NEG_INFINITY]);
+            for r in rows {
+                if r[y] < lo[1] {
+                    lo = [r[x], r[y]];
+                }
+                if r[y] > hi[1] {
+                    hi = [r[x], r[y]];
+                }
+            }
+            if lo[1] > hi[1] {
+                // Every value NaN: nothing to draw in this bucket.
+                continue;
+            }
+            if lo[0] <= hi[0] {
+                out.extend([lo, hi]);
+            } else {
+                out.extend([hi, lo]);
+            }
+        }
+        out
+    }
+
     /// The newest row.
     pub fn last(&self) -> Option<&[f64]> {
         self.len.checked_sub(1).and_then(|i| self.row(i))
@@ -92,5 +136,28 @@ mod tests {
         assert_eq!(h.series(0, 1, 3.0), vec![[3.0, 30.0], [4.0, 40.0]]);
         h.clear();
         assert!(h.is_empty());
+    }
+
+    #[test]
+    fn a_decimated_series_keeps_the_envelope_in_time_order() {
+        let mut h = History::new(2, 10_000);
+        // 7 Hz sampled at 200 Hz for 10 s: 2000 rows, drawn with at most 100 points.
+        for i in 0..2000 {
+            let t = i as f64 / 200.0;
+            h.push(&[t, (std::f64::consts::TAU * 7.0 * t).sin()]);
+        }
+        let pts = h.series_at_most(0, 1, 0.0, 100);
+        assert!(pts.len() <= 100 && pts.len() >= 98, "{}", pts.len());
+        assert!(pts.windows(2).all(|w| w[0][0] <= w[1][0]), "time order");
+        // Each bucket of 40 rows spans 1.4 periods: its extremes are the sine's ±1 (to the
+        // sampling: sin of the nearest of 200/7 samples per period to the crest).
+        let crest = (std::f64::consts::PI * 7.0 / 200.0).cos();
+        for pair in pts.chunks(2) {
+            let (lo, hi) = (pair[0][1].min(pair[1][1]), pair[0][1].max(pair[1][1]));
+            assert!(hi >= crest - 1e-12 && lo <= -crest + 1e-12, "{pair:?}");
+        }
+        // Short series come back whole; the window start holds.
+        assert_eq!(h.series_at_most(0, 1, 9.9, 100), h.series(0, 1, 9.9));
+        assert!(h.series_at_most(0, 1, 5.0, 100)[0][0] >= 5.0);
     }
 }

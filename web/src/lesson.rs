@@ -87,6 +87,20 @@ pub struct LessonSpec {
     /// The fan diagram's initial speed range, rad/s, and whether it starts in the fixed frame
     /// (with hub modes: for ground resonance).
     pub fan: (f64, f64, bool),
+    /// What a teacher needs to run the lesson: its goals, and questions with expected answers
+    /// (the physics behind them is in `docs/model.md` §7).
+    pub teacher: TeacherNotes,
+}
+
+/// A lesson's notes for the teacher, shown in the page's "For teachers" panel and printed on
+/// the lesson's worksheet.
+#[derive(Debug, PartialEq)]
+pub struct TeacherNotes {
+    /// What the students should take away, in one or two sentences.
+    pub goals: &'static str,
+    /// Questions to ask, each with the answer a student should reach (numbers from the lesson's
+    /// preset and the closed forms of `docs/model.md`).
+    pub questions: &'static [(&'static str, &'static str)],
 }
 
 /// The lessons of every model pack, in teaching order (the first is the default). A model adds
@@ -237,6 +251,22 @@ mod tests {
             assert_eq!(s.kind(), lesson.model(), "{lesson:?}");
             if lesson.model() != ModelKind::Helicopter {
                 assert!(lesson.tabs().iter().all(|t| !t.needs_bladed_rotor()));
+            }
+        }
+    }
+
+    #[test]
+    fn every_lesson_has_teacher_notes() {
+        for lesson in Lesson::all() {
+            let notes = &lesson.spec().teacher;
+            assert!(notes.goals.len() > 40, "{lesson:?}: goals");
+            assert!(notes.questions.len() >= 2, "{lesson:?}: questions");
+            for (q, a) in notes.questions {
+                assert!(
+                    q.ends_with('?'),
+                    "{lesson:?}: a question ends with '?': {q}"
+                );
+                assert!(a.len() > 20, "{lesson:?}: the answer to \"{q}\"");
             }
         }
     }

@@ -5,6 +5,7 @@
 
 mod app;
 mod app_panels;
+mod frame_rate;
 pub mod helicopter;
 mod history;
 pub mod lesson;
@@ -21,6 +22,7 @@ mod url_state;
 mod views;
 #[cfg(target_arch = "wasm32")]
 mod web_entry;
+pub mod worksheet;
 
 pub use app::{AppOptions, FileSaver, RotorLabApp, UrlSink};
 pub use helicopter::scene::{BLADE_COLORS, HelicopterScene};

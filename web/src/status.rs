@@ -53,6 +53,18 @@ pub struct PageStatus {
     pub frame_cpu_ms: f64,
     /// Of which stepping the simulation, ms.
     pub sim_cpu_ms: f64,
+    /// Smoothed frames per second, as the top bar shows it.
+    pub fps: f64,
+    /// The lighter drawing mode is on.
+    pub light: bool,
+    /// The page has drawn slowly for a while and offers the lighter mode.
+    pub slow_offer: bool,
+    /// The run waits at t = 0 for its first Play.
+    pub waiting_to_start: bool,
+    /// The lesson's "Explain" step is shown.
+    pub explain_shown: bool,
+    /// Titles of the plot tabs offered, in order.
+    pub tabs: Vec<String>,
     /// The URL fragment that reproduces the current state.
     pub url_fragment: String,
     /// The newest recorded value of each channel the lesson plots first: [name, value].

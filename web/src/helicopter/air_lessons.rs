@@ -3,7 +3,7 @@
 //! flight, and the loads a balanced or unbalanced rotor passes to its base. The physics behind
 //! each is in `docs/model.md` §8.
 
-use crate::lesson::{LessonSpec, Tab};
+use crate::lesson::{LessonSpec, Tab, TeacherNotes};
 use rotorlab::scenario::ModelKind;
 
 /// The lessons in air, in teaching order.
@@ -27,12 +27,33 @@ pub const THRUST: LessonSpec = LessonSpec {
         "rotor_inflow",
     ],
     text: [
-        "Predict: the five blades hover at 8° collective. If you double the collective, does the thrust double? And the power the rotor takes?",
-        "Try: drag the collective and watch the thrust and power settle, each beside its classical value from blade-element momentum theory (the _bemt lines). Watch the induced velocity (rotor_inflow) too. Then lower the air density, as at altitude.",
-        "Explain: each blade section lifts in proportion to its angle of attack, the pitch less the inflow angle. More thrust pushes more air down through the disc (momentum theory: v_i = √(T/2ρA)), which takes back part of the pitch, so thrust grows less than in proportion: C_T = (σa/2)(θ/3 − λ/2) with λ = √(C_T/2). The induced power T·v_i grows like T^1.5, on top of the profile power of the blade drag. The simulation sits a few per cent off the formulas because they take small angles, no tip loss and a constant drag.",
+        "Predict: the five blades hover at 8° collective (0.1396 rad). At 4° (0.0698 rad), half of it, is the thrust half? And the power the rotor takes?",
+        "Try: type 0.0698 into the collective (4°), then 0.1396 (8°) again, and watch the thrust and power settle, each beside its classical value from blade-element momentum theory (the _bemt lines). Watch the induced velocity (rotor_inflow) too. Then lower the air density, as at altitude.",
+        "Explain: each blade section lifts in proportion to its angle of attack, the pitch (from the airfoil's zero-lift angle, −1.2° for the cambered NACA 23012) less the inflow angle. Thrust pushes air down through the disc (momentum theory: v_i = √(T/2ρA)), which takes back part of the pitch: C_T = (σa/2)(θ/3 − λ/2) with λ = √(C_T/2). It takes back a larger share at low pitch than at high pitch, so thrust grows faster than the pitch: 4° gives less than half the thrust of 8° (about 17 against 38 kN). The induced power T·v_i grows like T^1.5, on top of the profile power of the blade drag. The simulation sits a few per cent off the formulas because they take small angles, no tip loss and a constant drag.",
     ],
     exaggeration: 1.0,
     fan: (5.0, 50.0, false),
+    teacher: TeacherNotes {
+        goals: "Students see that a rotor's thrust comes from the blade sections' angle of attack, which the induced downwash partly takes away, and compare the simulation with blade-element momentum theory. They learn why hover power grows faster than thrust, and why a rotor needs more pitch and power in thin air.",
+        questions: &[
+            (
+                "Did the thrust double when you doubled the collective from 4° to 8°?",
+                "No, it more than doubled, from about 17.2 kN to 38.5 kN (the _bemt line: 17.0 to 37.7 kN); from 8° up, the swashplate's 14.5° limit would not allow doubling at all. The NACA 23012 lifts from its zero-lift angle of −1.2°, so the pitch that counts goes from 5.2° to 9.2°, and the downwash λ = √(C_T/2) takes back a smaller share of it as thrust grows, so thrust rises faster than pitch, though less steeply than it would without inflow.",
+            ),
+            (
+                "What induced velocity did rotor_inflow show at 8°, and where does it come from?",
+                "About 11.7 m/s: momentum theory gives v_i = √(T/(2ρA)) with T ≈ 38.5 kN, ρ = 1.225 kg/m³ and A = π × 6.06² ≈ 115 m². The rotor makes its thrust by pushing air down through the disc, and that downwash lowers every blade section's angle of attack by the inflow angle.",
+            ),
+            (
+                "Why does the power grow faster than the thrust?",
+                "The induced power is T·v_i, and v_i itself grows as √T, so it grows like T^1.5: at 8° it is about 38.5 kN × 11.7 m/s ≈ 450 kW of the 551 kW the simulation reads, the rest mostly the blades' profile drag. Doubling the thrust multiplies the induced power by 2^1.5 ≈ 2.8.",
+            ),
+            (
+                "What did lowering the air density do, and what does it mean for a helicopter on a hot day or at altitude?",
+                "At the same collective and rotor speed C_T and λ do not change, so the induced velocity stays the same while thrust and power fall in proportion to ρ. To lift the same weight the pilot needs more collective and more power, since the induced power T·√(T/(2ρA)) grows as 1/√ρ, which is why hover ceilings drop on hot and high days.",
+            ),
+        ],
+    },
 };
 
 /// Coning and first-harmonic flapping against advance ratio.
@@ -57,6 +78,27 @@ pub const FORWARD_FLAPPING: LessonSpec = LessonSpec {
     ],
     exaggeration: 3.0,
     fan: (5.0, 50.0, false),
+    teacher: TeacherNotes {
+        goals: "Students see that a flapping blade answers a once-per-revolution force about 90° later, so the faster advancing side tilts the disc back rather than sideways, and that coning and a non-uniform inflow add a sideways tilt. They learn how cyclic pitch trims the disc, as a pilot does for forward flight.",
+        questions: &[
+            (
+                "Which way did the tip-path plane tilt in the 30 m/s wind, and why not away from the advancing side?",
+                "It tilted back (tpp_a1 positive, a few degrees), with only a small sideways tilt (tpp_b1). The advancing blade (ψ = 90°) lifts most, but a blade flapping near 1/rev answers a once-per-revolution force 90° later, so it rises highest over the nose (ψ = 180°) and lowest over the tail: the disc tilts back.",
+            ),
+            (
+                "What is the advance ratio at 30 m/s, and how different are the two blade tips' air speeds?",
+                "μ = V/(ΩR) = 30/(35.374 × 6.06) ≈ 0.14, with a tip speed ΩR ≈ 214 m/s. The advancing tip meets about 244 m/s and the retreating tip about 184 m/s, so their dynamic pressures differ by a factor of about 1.76.",
+            ),
+            (
+                "Why does the coning tilt the disc toward the advancing side, and why did the Pitt–Peters inflow make tpp_b1 grow?",
+                "On a coned disc the wind from the front flows up through the front blade (ψ = 180°) and down onto the rear one, so the front blade gains angle of attack; the flap answers 90° later, raising the retreating side and lowering the advancing one: b1 = (4/3)μβ0/(1 + μ²/2). Pitt–Peters puts more downwash at the rear of the disc than at the front, which again favours the front blades and adds to b1, by about the fore–aft inflow gradient λ_c (Δb1 = λ_c/(1 + μ²/2)).",
+            ),
+            (
+                "How does a pilot trim the disc for forward flight, and what did Trim now do?",
+                "Pushing the longitudinal cyclic forward (θ1s < 0) lowers the pitch on the advancing side, and the flap answers 90° later by lowering the front of the disc, which cancels the blow-back and, on a real helicopter, tilts the thrust forward to pull the aircraft along. Trim now searches by Newton's method for the collective and both cyclics that give the chosen thrust with tpp_a1 = tpp_b1 = 0, and sets them.",
+            ),
+        ],
+    },
 };
 
 /// What a balanced and an unbalanced rotor pass to the base in forward flight.
@@ -77,4 +119,25 @@ pub const BASE_LOADS: LessonSpec = LessonSpec {
     ],
     exaggeration: 3.0,
     fan: (5.0, 50.0, false),
+    teacher: TeacherNotes {
+        goals: "Students see that the hub acts as a filter: the loads of N identical, evenly spaced blades cancel there except at multiples of N/rev, so a balanced five-blade rotor shakes its base only at 5/rev. They learn that any dissimilar blade breaks the cancellation and brings back low harmonics, the 1/rev that track-and-balance work removes.",
+        questions: &[
+            (
+                "Which lines did the Spectrogram of hub_my show for the balanced rotor, and at what frequency?",
+                "Only the 5/rev line, at 5 × 35.374/2π ≈ 28.2 Hz, although in the 50 m/s wind (μ ≈ 0.23) every blade's load varies at 1/rev, 2/rev and more. Nothing shows at 1/rev (5.6 Hz).",
+            ),
+            (
+                "Why do the blades' 1/rev, 2/rev … loads cancel at the hub?",
+                "Each blade carries the same load history shifted by 2π/5 in azimuth, so adding harmonic n of the five blades sums the phases e^{i2πnk/5}, which cancel unless n is a multiple of 5 (for the thrust and the torque). For the in-plane forces and the hub moments the turn from rotating to fixed axes shifts each harmonic by ±1, so only the blade harmonics 5p ± 1 get through, again at 5p/rev.",
+            ),
+            (
+                "What appeared when you made one blade heavier, and in which channels is it strongest?",
+                "The rotor's centre of mass leaves the shaft, giving a 1/rev in-plane force Δm·(e + r_g)·Ω² = Δm × 3.15 m × 35.374² ≈ 3.9 kN for each extra kilogram, strongest in hub_fx and hub_fy. In hub_my it shows only weakly, through the heavier blade's different flapping: its different coning reaches the fixed frame as a 1/rev moment and its different once-per-revolution flapping as a 2/rev moment.",
+            ),
+            (
+                "What does a track-and-balance crew do with these lines on a real helicopter?",
+                "They measure the 1/rev vibration with an accelerometer and a once-per-revolution phase sensor, and the blade tip heights (the track), then adjust pitch links or trim tabs to bring a dissimilar blade's lift in line and add weights for mass balance until the 1/rev is below its limit. The N/rev that remains comes from the balanced rotor itself and is handled with vibration absorbers or isolation instead.",
+            ),
+        ],
+    },
 };

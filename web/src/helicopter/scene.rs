@@ -199,11 +199,16 @@ fn instance(shape: Shape, body: Rigid, center: DVec3, size: DVec3, color: [f32; 
     }
 }
 
-/// Radius that frames every body of `poses` (for the camera), m.
+/// Radius about the origin that holds every body of `poses` whole (for the camera), m: each
+/// body's box centre (its frame origin, a hinge for a blade, plus its centre offset) and half its
+/// diagonal, so a blade counts to its tip, not to its hinge.
 pub fn scene_radius(poses: &[BodyPose]) -> f64 {
     poses
         .iter()
-        .map(|p| to_dvec(&p.position).length() + 0.5 * to_dvec(&p.size).length())
+        .map(|p| {
+            let centre = p.position + p.rotation * p.center;
+            to_dvec(&centre).length() + 0.5 * to_dvec(&p.size).length()
+        })
         .fold(1.0, f64::max)
 }
 
@@ -220,6 +225,25 @@ mod tests {
             size: Vector3::new(1.0, 0.2, 0.1),
             center: Vector3::new(0.5, 0.0, 0.0),
         }
+    }
+
+    /// A blade hinged at 0.3 m whose box runs to 5.8 m: the radius reaches its tip (and a
+    /// little beyond, by its half-width), not 0.3 m plus half its length.
+    #[test]
+    fn the_scene_radius_reaches_the_blade_tips() {
+        let mut blade = pose(
+            BodyKind::Blade {
+                rotor: RotorKind::Main,
+                index: 0,
+            },
+            0.3,
+        );
+        blade.size = Vector3::new(5.5, 0.4, 0.0);
+        blade.center = Vector3::new(2.75, 0.0, 0.0);
+        let r = scene_radius(&[blade]);
+        let half_diagonal = 0.5 * (5.5_f64.powi(2) + 0.4_f64.powi(2)).sqrt();
+        assert!((r - (0.3 + 2.75 + half_diagonal)).abs() < 1e-12, "{r}");
+        assert!(r >= 5.8);
     }
 
     #[test]

@@ -43,7 +43,8 @@ impl OrbitCamera {
 
     /// Zooms by a wheel delta in points (positive zooms in).
     pub fn zoom(&mut self, wheel: f32) {
-        let factor = (-wheel * 0.0025).exp();
+        // About 10 % of the distance for a wheel notch (100 points of scroll).
+        let factor = (-wheel * 0.001).exp();
         self.distance = (self.distance * factor).clamp(Self::MIN_DISTANCE, Self::MAX_DISTANCE);
     }
 
@@ -84,6 +85,28 @@ mod tests {
         let p = cam.view_proj(1.5) * cam.target.extend(1.0);
         assert!((p.x / p.w).abs() < 1e-5 && (p.y / p.w).abs() < 1e-5);
         assert!((0.0..1.0).contains(&(p.z / p.w)));
+    }
+
+    #[test]
+    fn a_framed_rotor_fits_the_view_whole() {
+        // Tips of a disc of radius r, at every 5° of azimuth, coned ±10 % of r, in a wide
+        // desktop view (2.6:1) and a phone's (1.4:1): all inside the picture.
+        let r = 5.8_f32;
+        let cam = OrbitCamera::framing(r);
+        for aspect in [2.6_f32, 1.4] {
+            let vp = cam.view_proj(aspect);
+            for k in 0..72 {
+                let psi = (k as f32 * 5.0).to_radians();
+                for z in [-0.1 * r, 0.1 * r] {
+                    let p = vp * glam::Vec4::new(r * psi.cos(), r * psi.sin(), z, 1.0);
+                    let (x, y) = (p.x / p.w, p.y / p.w);
+                    assert!(
+                        x.abs() < 0.95 && y.abs() < 0.95,
+                        "aspect {aspect}, ψ {k}×5°: ({x}, {y})"
+                    );
+                }
+            }
+        }
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! (blade coordinates) and in the fixed frame (multi-blade coordinates), with the k/rev lines.
 
 use super::analysis_task::{AnalysisKind, SlicedAnalysis};
-use egui_plot::{Legend, Line, MarkerShape, Plot, PlotPoint, Points, Text};
+use egui_plot::{Line, MarkerShape, Plot, PlotPoint, Points, Text, VLine};
 use rotorlab::analysis::LocusPoint;
 use rotorlab::scenario::Scenario;
 
@@ -19,6 +19,8 @@ pub struct CampbellView {
     /// Show the blade modes (flap, lag, coning) only.
     pub rotor_only: bool,
     analysis: SlicedAnalysis,
+    /// The rotor speed the student clicked on the plot this frame, rad/s (the app sets Ω to it).
+    pub picked_speed: Option<f64>,
 }
 
 impl CampbellView {
@@ -32,6 +34,7 @@ impl CampbellView {
             // The fixed frame is for ground resonance, where the hub modes are the point.
             rotor_only: !fixed_frame,
             analysis: SlicedAnalysis::default(),
+            picked_speed: None,
         }
     }
 
@@ -52,8 +55,9 @@ impl CampbellView {
             .update(kind, scenario, revision, budget_ms, clock);
     }
 
-    /// Draws the view; `blades` sets the k/rev lines drawn (1 … N+1).
-    pub fn ui(&mut self, ui: &mut egui::Ui, blades: usize) {
+    /// Draws the view; `blades` sets the k/rev lines drawn (1 … N+1), `omega_now` (rad/s) is
+    /// marked, and a click sets Ω there ([`picked_speed`](Self::picked_speed)).
+    pub fn ui(&mut self, ui: &mut egui::Ui, blades: usize, omega_now: Option<f64>) {
         ui.horizontal_wrapped(|ui| {
             super::omega_sweep_ui(ui, &mut self.from, &mut self.to, &mut self.steps, 100);
             ui.checkbox(&mut self.fixed_frame, "fixed frame (multi-blade)");
@@ -83,46 +87,73 @@ impl CampbellView {
             }
         }
         let f_top = frequency_top(&series, blades, to);
-        Plot::new("campbell")
-            .legend(
-                Legend::default()
-                    .text_style(egui::TextStyle::Small)
-                    .background_alpha(0.8),
-            )
-            .x_axis_label("rotor speed Ω (rad/s)")
-            .y_axis_label("frequency (rad/s)")
-            .include_y(0.0)
-            .include_y(f_top)
-            .include_x(from)
-            .include_x(to)
-            .show(ui, |plot_ui| {
-                // The k/rev lines, clipped to the frequencies shown and labelled at their end
-                // (unnamed, so the legend lists only the modes).
-                for k in 1..=blades + 1 {
-                    let k = k as f64;
-                    if k * from >= f_top {
-                        continue;
+        let entries: Vec<(String, egui::Color32)> = series
+            .keys()
+            .map(|n| (n.clone(), super::family_color(n)))
+            .collect();
+        let plot_width = (ui.available_width() - super::LEGEND_WIDTH - 12.0).max(200.0);
+        let height = ui.available_height().max(160.0);
+        ui.horizontal_top(|ui| {
+            let plot = Plot::new("campbell")
+                .width(plot_width)
+                .height(height)
+                .x_axis_label("rotor speed Ω (rad/s)")
+                .y_axis_label("frequency (rad/s)")
+                .include_y(0.0)
+                .include_y(f_top)
+                .include_x(from)
+                .include_x(to)
+                .show(ui, |plot_ui| {
+                    // The k/rev lines, clipped to the frequencies shown and labelled at their end
+                    // (unnamed, so the legend lists only the modes).
+                    for k in 1..=blades + 1 {
+                        let k = k as f64;
+                        if k * from >= f_top {
+                            continue;
+                        }
+                        let end = to.min(f_top / k);
+                        plot_ui.line(
+                            Line::new("", vec![[from, k * from], [end, k * end]])
+                                .color(egui::Color32::from_gray(110))
+                                .style(egui_plot::LineStyle::dashed_dense()),
+                        );
+                        plot_ui.text(
+                            Text::new("", PlotPoint::new(end, k * end), format!("{k}/rev"))
+                                .color(egui::Color32::from_gray(150))
+                                .anchor(egui::Align2::RIGHT_BOTTOM),
+                        );
                     }
-                    let end = to.min(f_top / k);
-                    plot_ui.line(
-                        Line::new("", vec![[from, k * from], [end, k * end]])
-                            .color(egui::Color32::from_gray(110))
-                            .style(egui_plot::LineStyle::dashed_dense()),
-                    );
-                    plot_ui.text(
-                        Text::new("", PlotPoint::new(end, k * end), format!("{k}/rev"))
-                            .color(egui::Color32::from_gray(150))
-                            .anchor(egui::Align2::RIGHT_BOTTOM),
-                    );
-                }
-                for (name, pts) in series {
-                    plot_ui.points(
-                        Points::new(name, pts)
-                            .radius(2.5)
-                            .shape(MarkerShape::Circle),
-                    );
+                    for (name, pts) in series {
+                        let colour = super::family_color(&name);
+                        plot_ui.points(
+                            Points::new(name, pts)
+                                .color(colour)
+                                .radius(2.5)
+                                .shape(MarkerShape::Circle),
+                        );
+                    }
+                    if let Some(w) = omega_now {
+                        plot_ui.vline(
+                            VLine::new(format!("Ω now ({w:.1} rad/s)"), w)
+                                .color(egui::Color32::from_rgb(240, 220, 120))
+                                .style(egui_plot::LineStyle::dashed_loose()),
+                        );
+                    }
+                });
+            self.picked_speed = super::clicked_speed(&plot).map(super::round_speed);
+            plot.response
+                .on_hover_text("Click to set the rotor speed Ω there");
+            ui.vertical(|ui| {
+                ui.set_width(super::LEGEND_WIDTH);
+                super::family_legend(ui, &entries, 1);
+                ui.add_space(6.0);
+                if let Some(w) = omega_now {
+                    ui.small(format!(
+                        "dashed: Ω now = {w:.1} rad/s (click the plot to set it)"
+                    ));
                 }
             });
+        });
     }
 }
 

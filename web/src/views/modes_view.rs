@@ -3,7 +3,7 @@
 //! select a root (its mode shape is animated in 3D) and the mode table of the selected point.
 
 use super::analysis_task::{AnalysisKind, SlicedAnalysis};
-use egui_plot::{Legend, MarkerShape, Plot, Points};
+use egui_plot::{Arrows, MarkerShape, Plot, Points};
 use rotorlab::analysis::{DofRole, LocusPoint, Mode};
 use rotorlab::scenario::Scenario;
 
@@ -49,6 +49,15 @@ pub const LOCUS_PARAMS: &[(&str, &str, &str, f64, f64)] = &[
         8.0,
     ),
 ];
+
+/// The roots of one mode family on the plot: its name, colour and (locus point index, plot
+/// coordinates) of each root.
+type Family = (String, egui::Color32, Vec<(usize, [f64; 2])>);
+
+/// From this width (points) the plot stands beside the legend and the mode table.
+const WIDE_LAYOUT: f32 = 820.0;
+/// Width of the legend and mode-table column in the wide layout, points.
+const TABLE_WIDTH: f32 = 480.0;
 
 /// The selected root: point index and branch.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -100,13 +109,6 @@ impl Default for ModesView {
     }
 }
 
-/// Whether `label` names `word` as a whole word ("lag" is in "regressive lag", not in "fuselage").
-fn has_word(label: &str, word: &str) -> bool {
-    label
-        .split(|c: char| !c.is_alphanumeric())
-        .any(|w| w.eq_ignore_ascii_case(word))
-}
-
 /// Whether `m` is a rotor mode: its blade hinges (or multi-blade coordinates of them) hold
 /// enough of its energy (typed roles, not its label), so that a collective lag led by the shaft
 /// or a regressive lag led by the fuselage roll is shown with the flap and lag roots.
@@ -118,28 +120,6 @@ pub(crate) fn is_rotor_mode(m: &Mode) -> bool {
 /// a rotor speed or a controller state.
 fn is_beam_mode(m: &Mode) -> bool {
     m.role == DofRole::Airframe
-}
-
-fn mode_color(m: &Mode) -> egui::Color32 {
-    if m.label.starts_with("beam pitch") {
-        egui::Color32::from_rgb(80, 150, 240)
-    } else if m.label.starts_with("beam yaw") {
-        egui::Color32::from_rgb(240, 150, 50)
-    } else if has_word(&m.label, "flap") || has_word(&m.label, "coning") {
-        egui::Color32::from_rgb(80, 150, 240)
-    } else if has_word(&m.label, "lag") {
-        egui::Color32::from_rgb(240, 150, 50)
-    } else if m.label.starts_with("height") {
-        egui::Color32::from_rgb(80, 150, 240)
-    } else if m.label.starts_with("roll") || m.label.starts_with("pitch") {
-        egui::Color32::from_rgb(240, 150, 50)
-    } else if m.label.starts_with("yaw") {
-        egui::Color32::from_rgb(110, 200, 120)
-    } else if m.label.starts_with("x position") || m.label.starts_with("y position") {
-        egui::Color32::from_rgb(200, 120, 220)
-    } else {
-        egui::Color32::from_gray(150)
-    }
 }
 
 impl ModesView {
@@ -231,8 +211,31 @@ impl ModesView {
         }
     }
 
-    /// Draws the view.
-    pub fn ui(&mut self, ui: &mut egui::Ui) {
+    /// The roots shown, by family (sorted by name): colour and (point index, plot coordinates).
+    fn families(&self, points: &[LocusPoint]) -> Vec<Family> {
+        let mut series: std::collections::BTreeMap<&str, Vec<(usize, [f64; 2])>> =
+            Default::default();
+        for (i, p) in points.iter().enumerate() {
+            for m in p.modes.iter().filter(|m| m.im >= 0.0) {
+                if self.rotor_only && !self.is_shown(m) {
+                    continue;
+                }
+                // By family: a root keeps one series when its partner's share crosses 5 %.
+                series
+                    .entry(&m.family)
+                    .or_default()
+                    .push((i, self.coords(p, m)));
+            }
+        }
+        series
+            .into_iter()
+            .map(|(name, pts)| (name.to_owned(), super::family_color(name), pts))
+            .collect()
+    }
+
+    /// Draws the view; `current` is the swept parameter's value in the scenario now (its roots
+    /// are ringed).
+    pub fn ui(&mut self, ui: &mut egui::Ui, current: Option<f64>) {
         let (key, label, unit, d_from, d_to) = LOCUS_PARAMS[self.param];
         ui.horizontal_wrapped(|ui| {
             let before = self.param;
@@ -287,75 +290,226 @@ impl ModesView {
         } else {
             " (1/s, rad/s)"
         };
-        let height = (ui.available_height() * 0.62).max(160.0);
         let points = self.points().to_vec();
+        let families = self.families(&points);
+        // The roots at the parameter's value now: the locus point nearest it, if the sweep
+        // reaches it (within one step).
+        let step = (self.to - self.from).abs() / (self.steps.max(2) - 1) as f64;
+        let now = current.and_then(|v| {
+            points
+                .iter()
+                .enumerate()
+                .min_by(|a, b| (a.1.param - v).abs().total_cmp(&(b.1.param - v).abs()))
+                .filter(|(_, p)| (p.param - v).abs() <= step.max(1e-12))
+                .map(|(i, _)| (i, v))
+        });
         let mut hovered: Option<(f64, Selection)> = None;
-        let response = Plot::new("root_locus")
-            .legend(Legend::default().position(egui_plot::Corner::LeftTop))
-            .height(height)
-            .x_axis_label(format!("real part{unit_axis}"))
-            .y_axis_label(format!("imaginary part{unit_axis}"))
-            .show(ui, |plot_ui| {
-                let mut series: std::collections::BTreeMap<String, (egui::Color32, Vec<[f64; 2]>)> =
-                    Default::default();
-                for p in &points {
-                    for m in p.modes.iter().filter(|m| m.im >= 0.0) {
-                        if self.rotor_only && !self.is_shown(m) {
-                            continue;
-                        }
-                        let e = series
-                            // By family: a root keeps one series when its partner's share crosses 5 %.
-                            .entry(m.family.clone())
-                            .or_insert((mode_color(m), Vec::new()));
-                        e.1.push(self.coords(p, m));
-                    }
-                }
-                for (name, (color, pts)) in series {
-                    plot_ui.points(
-                        Points::new(name, pts)
-                            .color(color)
-                            .radius(2.5)
-                            .shape(MarkerShape::Circle),
-                    );
-                }
-                if let Some((p, m)) = self.selected_mode() {
-                    plot_ui.points(
-                        Points::new("selected", vec![self.coords(p, m)])
-                            .color(egui::Color32::WHITE)
-                            .radius(6.0)
-                            .shape(MarkerShape::Diamond),
-                    );
-                }
-                if let Some(pointer) = plot_ui.pointer_coordinate() {
-                    let t = plot_ui.transform();
-                    let screen = t.position_from_point(&pointer);
-                    for (pi, p) in points.iter().enumerate() {
-                        for (bi, m) in p.modes.iter().enumerate() {
-                            if m.im < 0.0 || (self.rotor_only && !self.is_shown(m)) {
-                                continue;
+        let mut entries: Vec<(String, egui::Color32)> =
+            families.iter().map(|(n, c, _)| (n.clone(), *c)).collect();
+        entries.sort_by(|a, b| a.0.cmp(&b.0));
+        let notes = |ui: &mut egui::Ui| {
+            ui.small(format!("arrows: increasing {label}"));
+            if let Some((i, v)) = now {
+                ui.small(format!(
+                    "rings: now, {label} = {} {unit} (nearest point {})",
+                    short(v),
+                    short(points[i].param)
+                ));
+            }
+        };
+        // Wide: the plot beside the legend and the mode table, both at full height. Narrow (a
+        // phone): legend, plot and table stacked. The legend never covers a root, the table
+        // scrolls.
+        let wide = ui.available_width() >= WIDE_LAYOUT;
+        let response = if wide {
+            let width = ui.available_width() - TABLE_WIDTH - 12.0;
+            let height = ui.available_height().clamp(160.0, 900.0);
+            ui.horizontal_top(|ui| {
+                let mut plot = |ui: &mut egui::Ui| {
+                    let response = Plot::new("root_locus")
+                        .width(width)
+                        .height(height)
+                        .x_axis_label(format!("real part{unit_axis}"))
+                        .y_axis_label(format!("imaginary part{unit_axis}"))
+                        .show(ui, |plot_ui| {
+                            for (name, color, pts) in &families {
+                                let xy: Vec<[f64; 2]> = pts.iter().map(|(_, c)| *c).collect();
+                                plot_ui.points(
+                                    Points::new(name.as_str(), xy)
+                                        .color(*color)
+                                        .radius(2.5)
+                                        .shape(MarkerShape::Circle),
+                                );
+                                // Which way the root moves as the parameter grows: an arrow along the
+                                // branch near its middle.
+                                if let Some((a, b)) = middle_step(pts) {
+                                    plot_ui.arrows(
+                                        Arrows::new(format!("{name} →"), vec![a], vec![b])
+                                            .color(*color)
+                                            .highlight(true)
+                                            .tip_length(10.0),
+                                    );
+                                }
                             }
-                            let c = self.coords(p, m);
-                            let s = t.position_from_point(&egui_plot::PlotPoint::new(c[0], c[1]));
-                            let d = s.distance(screen) as f64;
-                            if d < 12.0 && hovered.is_none_or(|(best, _)| d < best) {
-                                hovered = Some((
-                                    d,
-                                    Selection {
-                                        point: pi,
-                                        branch: bi,
-                                    },
-                                ));
+                            if let Some((i, _)) = now {
+                                let rings: Vec<[f64; 2]> = families
+                                    .iter()
+                                    .flat_map(|(_, _, pts)| {
+                                        pts.iter().filter(|(k, _)| *k == i).map(|(_, c)| *c)
+                                    })
+                                    .collect();
+                                plot_ui.points(
+                                    Points::new("now", rings)
+                                        .color(egui::Color32::WHITE)
+                                        .radius(6.0)
+                                        .filled(false)
+                                        .shape(MarkerShape::Circle),
+                                );
                             }
-                        }
-                    }
-                }
+                            if let Some((p, m)) = self.selected_mode() {
+                                plot_ui.points(
+                                    Points::new("selected", vec![self.coords(p, m)])
+                                        .color(egui::Color32::WHITE)
+                                        .radius(6.0)
+                                        .shape(MarkerShape::Diamond),
+                                );
+                            }
+                            if let Some(pointer) = plot_ui.pointer_coordinate() {
+                                let points = &points;
+                                let t = plot_ui.transform();
+                                let screen = t.position_from_point(&pointer);
+                                for (pi, p) in points.iter().enumerate() {
+                                    for (bi, m) in p.modes.iter().enumerate() {
+                                        if m.im < 0.0 || (self.rotor_only && !self.is_shown(m)) {
+                                            continue;
+                                        }
+                                        let c = self.coords(p, m);
+                                        let s = t.position_from_point(&egui_plot::PlotPoint::new(
+                                            c[0], c[1],
+                                        ));
+                                        let d = s.distance(screen) as f64;
+                                        if d < 12.0 && hovered.is_none_or(|(best, _)| d < best) {
+                                            hovered = Some((
+                                                d,
+                                                Selection {
+                                                    point: pi,
+                                                    branch: bi,
+                                                },
+                                            ));
+                                        }
+                                    }
+                                }
+                            }
+                        })
+                        .response;
+
+                    response
+                };
+                let response = plot(ui);
+                ui.vertical(|ui| {
+                    ui.set_width(TABLE_WIDTH);
+                    super::family_legend(ui, &entries, 2);
+                    notes(ui);
+                    ui.separator();
+                    self.mode_table(ui, key, label, unit);
+                });
+                response
             })
-            .response;
+            .inner
+        } else {
+            super::family_legend(ui, &entries, 2);
+            notes(ui);
+            let width = ui.available_width();
+            let row = ui.text_style_height(&egui::TextStyle::Body) + 6.0;
+            let height = (ui.available_height() - 7.0 * row).max(200.0);
+            let response = {
+                let response = Plot::new("root_locus")
+                    .width(width)
+                    .height(height)
+                    .x_axis_label(format!("real part{unit_axis}"))
+                    .y_axis_label(format!("imaginary part{unit_axis}"))
+                    .show(ui, |plot_ui| {
+                        for (name, color, pts) in &families {
+                            let xy: Vec<[f64; 2]> = pts.iter().map(|(_, c)| *c).collect();
+                            plot_ui.points(
+                                Points::new(name.as_str(), xy)
+                                    .color(*color)
+                                    .radius(2.5)
+                                    .shape(MarkerShape::Circle),
+                            );
+                            // Which way the root moves as the parameter grows: an arrow along the
+                            // branch near its middle.
+                            if let Some((a, b)) = middle_step(pts) {
+                                plot_ui.arrows(
+                                    Arrows::new(format!("{name} →"), vec![a], vec![b])
+                                        .color(*color)
+                                        .highlight(true)
+                                        .tip_length(10.0),
+                                );
+                            }
+                        }
+                        if let Some((i, _)) = now {
+                            let rings: Vec<[f64; 2]> = families
+                                .iter()
+                                .flat_map(|(_, _, pts)| {
+                                    pts.iter().filter(|(k, _)| *k == i).map(|(_, c)| *c)
+                                })
+                                .collect();
+                            plot_ui.points(
+                                Points::new("now", rings)
+                                    .color(egui::Color32::WHITE)
+                                    .radius(6.0)
+                                    .filled(false)
+                                    .shape(MarkerShape::Circle),
+                            );
+                        }
+                        if let Some((p, m)) = self.selected_mode() {
+                            plot_ui.points(
+                                Points::new("selected", vec![self.coords(p, m)])
+                                    .color(egui::Color32::WHITE)
+                                    .radius(6.0)
+                                    .shape(MarkerShape::Diamond),
+                            );
+                        }
+                        if let Some(pointer) = plot_ui.pointer_coordinate() {
+                            let points = &points;
+                            let t = plot_ui.transform();
+                            let screen = t.position_from_point(&pointer);
+                            for (pi, p) in points.iter().enumerate() {
+                                for (bi, m) in p.modes.iter().enumerate() {
+                                    if m.im < 0.0 || (self.rotor_only && !self.is_shown(m)) {
+                                        continue;
+                                    }
+                                    let c = self.coords(p, m);
+                                    let s = t.position_from_point(&egui_plot::PlotPoint::new(
+                                        c[0], c[1],
+                                    ));
+                                    let d = s.distance(screen) as f64;
+                                    if d < 12.0 && hovered.is_none_or(|(best, _)| d < best) {
+                                        hovered = Some((
+                                            d,
+                                            Selection {
+                                                point: pi,
+                                                branch: bi,
+                                            },
+                                        ));
+                                    }
+                                }
+                            }
+                        }
+                    })
+                    .response;
+
+                response
+            };
+            self.mode_table(ui, key, label, unit);
+            response
+        };
         if let Some((_, sel)) = hovered {
             let p = &points[sel.point];
             let m = &p.modes[sel.branch];
             response.clone().on_hover_text(format!(
-                "{}\n{key} = {:.4} {unit}\nf = {:.3} Hz ({} per rev)\nσ = {:.4} 1/s, ζ = {:.4}",
+                "{}\n{label} = {:.4} {unit}\nf = {:.3} Hz ({} per rev)\nσ = {:.4} 1/s, ζ = {:.4}",
                 m.label,
                 p.param,
                 m.freq_hz,
@@ -367,10 +521,10 @@ impl ModesView {
                 self.selected = Some(sel);
             }
         }
-        self.mode_table(ui, key, unit);
     }
 
-    fn mode_table(&self, ui: &mut egui::Ui, key: &str, unit: &str) {
+    /// The modes of the selected point (or the last one computed), as a table that scrolls.
+    fn mode_table(&self, ui: &mut egui::Ui, key: &str, label: &str, unit: &str) {
         let points = self.points();
         let Some(index) = self
             .selected
@@ -381,7 +535,7 @@ impl ModesView {
             return;
         };
         let p = &points[index];
-        let speed = if self.bladed {
+        let speed = if self.bladed && key != "rotor.speed.omega_set" {
             format!(" (Ω = {:.2} rad/s)", p.omega)
         } else {
             String::new()
@@ -394,11 +548,12 @@ impl ModesView {
             ""
         };
         ui.label(format!(
-            "Modes at {key} = {:.4} {unit}{speed}{hint}",
-            p.param
+            "Modes at {label} = {} {unit}{speed}{hint}",
+            short(p.param)
         ));
         egui::ScrollArea::vertical()
             .id_salt("mode_table")
+            .scroll_bar_visibility(egui::scroll_area::ScrollBarVisibility::AlwaysVisible)
             .show(ui, |ui| {
                 egui::Grid::new("mode_table_grid")
                     .striped(true)
@@ -427,15 +582,65 @@ impl ModesView {
     }
 }
 
+/// A number in at most five significant figures ("44.4", "0.01", "2.000e5").
+fn short(v: f64) -> String {
+    if v != 0.0 && (v.abs() >= 1e5 || v.abs() < 1e-3) {
+        return format!("{v:.3e}");
+    }
+    let whole_digits = format!("{}", v.abs().trunc() as i64).len();
+    let decimals = 5usize.saturating_sub(whole_digits);
+    let s = format!("{v:.decimals$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_owned()
+    } else {
+        s
+    }
+}
+
+/// The step of a branch (roots of one family, by locus point) nearest its middle between two
+/// consecutive points that hold one root each: the arrow of increasing parameter.
+fn middle_step(pts: &[(usize, [f64; 2])]) -> Option<([f64; 2], [f64; 2])> {
+    let count = |i: usize| pts.iter().filter(|(k, _)| *k == i).count();
+    let first = pts.first()?.0;
+    let last = pts.last()?.0;
+    let mid = (first + last) / 2;
+    (first..last)
+        .filter(|&i| count(i) == 1 && count(i + 1) == 1)
+        .min_by_key(|&i| i.abs_diff(mid))
+        .and_then(|i| {
+            let a = pts.iter().find(|(k, _)| *k == i)?.1;
+            let b = pts.iter().find(|(k, _)| *k == i + 1)?.1;
+            (a != b).then_some((a, b))
+        })
+}
+
 #[cfg(test)]
 mod tests {
-    use super::has_word;
+    use super::{middle_step, short};
 
     #[test]
-    fn lag_is_a_word_not_a_substring() {
-        assert!(has_word("regressive lag", "lag"));
-        assert!(has_word("blade 2 lag", "lag"));
-        assert!(!has_word("fuselage pitch", "lag"));
-        assert!(has_word("coning (collective flap)", "flap"));
+    fn the_arrow_is_the_middle_step_of_single_roots() {
+        let pts = [
+            (0, [0.0, 1.0]),
+            (1, [0.0, 2.0]),
+            (1, [5.0, 5.0]),
+            (2, [0.0, 3.0]),
+            (3, [0.0, 4.0]),
+            (4, [0.0, 5.0]),
+        ];
+        // Middle of points 0..4 is 2: the step 2 → 3 holds one root at each end.
+        assert_eq!(middle_step(&pts), Some(([0.0, 3.0], [0.0, 4.0])));
+        assert_eq!(middle_step(&pts[..1]), None);
+        assert_eq!(middle_step(&[]), None);
+    }
+
+    #[test]
+    fn short_numbers_read_plainly() {
+        assert_eq!(short(44.4), "44.4");
+        assert_eq!(short(50.0), "50");
+        assert_eq!(short(0.01), "0.01");
+        assert_eq!(short(46772.0), "46772");
+        assert_eq!(short(46770.0), "46770");
+        assert_eq!(short(2e5), "2.000e5");
     }
 }

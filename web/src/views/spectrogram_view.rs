@@ -32,8 +32,48 @@ fn order_color(k: u32, blades: u32) -> egui::Color32 {
         _ => egui::Color32::from_rgb(255, 120, 200),
     }
 }
-/// Colour range below the peak, dB.
+/// Colour range below the top of the scale, dB.
 const DB_RANGE: f64 = 60.0;
+
+/// What the top colour of the spectrogram means.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ColourScale {
+    /// The run's own peak (a weak and a strong run look alike: for seeing what is there).
+    BelowPeak,
+    /// A fixed level, dB re 1 unit of the channel (amplitude: a sinusoid of amplitude A reads
+    /// 20·log10(A)): runs can be compared colour for colour.
+    Absolute {
+        /// The level of the top colour, dB re 1 unit.
+        top_db: f32,
+    },
+}
+
+impl ColourScale {
+    /// The level of the top colour, dB, for a run whose peak is `peak_db`.
+    fn top(self, peak_db: f32) -> f32 {
+        match self {
+            ColourScale::BelowPeak => peak_db,
+            ColourScale::Absolute { top_db } => top_db,
+        }
+    }
+
+    /// Where a level of `db` lies on the colour bar, 0 (bottom) to 1 (top), clamped by the
+    /// palette.
+    fn fraction(self, db: f32, peak_db: f32) -> f32 {
+        1.0 - (self.top(peak_db) - db) / DB_RANGE as f32
+    }
+}
+
+/// An absolute scale whose top is the first multiple of 10 dB at or above `peak_db`: switching
+/// to it keeps the picture, and then holds it for the runs that follow.
+fn absolute_above(peak_db: f32) -> ColourScale {
+    let top = if peak_db.is_finite() && peak_db > -590.0 {
+        (peak_db / 10.0).ceil() * 10.0
+    } else {
+        0.0
+    };
+    ColourScale::Absolute { top_db: top }
+}
 /// Most points an order line is drawn with.
 const ORDER_LINE_POINTS: usize = 600;
 
@@ -55,6 +95,8 @@ pub struct SpectrogramView {
     /// The held columns in dB, converted once each.
     levels: ColumnLevels,
     palette: Palette,
+    /// What the top colour means (kept through resets, so runs compare).
+    pub scale: ColourScale,
 }
 
 /// The spectrogram's held columns in dB (oldest first), each converted from magnitude once,
@@ -164,6 +206,7 @@ impl SpectrogramView {
             one_per_rev_max: 0.0,
             levels: ColumnLevels::default(),
             palette: Palette::default(),
+            scale: ColourScale::BelowPeak,
         }
     }
 
@@ -210,7 +253,7 @@ impl SpectrogramView {
         for j in 0..cols {
             let column = self.levels.column(j);
             for (k, &db) in column.iter().enumerate() {
-                let t = 1.0 - (peak - db) / DB_RANGE as f32;
+                let t = self.scale.fraction(db, peak);
                 // Row 0 is the top of the image: the highest frequency.
                 image.pixels[(bins - 1 - k) * cols + j] = self.palette.color(t);
             }
@@ -241,6 +284,56 @@ impl SpectrogramView {
         }
     }
 
+    /// The colour scale: below the run's peak, or absolute in dB re 1 unit with its top level.
+    fn scale_picker(&mut self, ui: &mut egui::Ui, unit: &str) {
+        let unit = if unit.is_empty() { "unit" } else { unit };
+        let before = self.scale;
+        let absolute = matches!(self.scale, ColourScale::Absolute { .. });
+        let name = |abs: bool| {
+            if abs {
+                format!("dB re 1 {unit}")
+            } else {
+                "dB below the run's peak".to_owned()
+            }
+        };
+        egui::ComboBox::from_label("colour")
+            .selected_text(name(absolute))
+            .show_ui(ui, |ui| {
+                if ui.selectable_label(!absolute, name(false)).clicked() {
+                    self.scale = ColourScale::BelowPeak;
+                }
+                if ui.selectable_label(absolute, name(true)).clicked() && !absolute {
+                    self.scale = absolute_above(self.levels.peak_db);
+                }
+            })
+            .response
+            .on_hover_text(
+                "Below the peak: every run fills the colour bar. Absolute: the same colour is the \
+                 same amplitude in every run (a sinusoid of amplitude A is 20·log10(A) dB), so \
+                 two runs compare",
+            );
+        match &mut self.scale {
+            ColourScale::BelowPeak => {
+                ui.label(format!("({DB_RANGE} dB range)"));
+            }
+            ColourScale::Absolute { top_db } => {
+                ui.label("top");
+                ui.add(
+                    egui::DragValue::new(top_db)
+                        .range(-300.0..=300.0)
+                        .speed(1.0)
+                        .suffix(" dB"),
+                )
+                .on_hover_text("The level of the top colour, dB re 1 unit of the channel");
+                ui.label(format!("(to {:.0} dB)", *top_db - DB_RANGE as f32));
+            }
+        }
+        if self.scale != before {
+            // Recolour the held columns on the next update.
+            self.revision = u64::MAX;
+        }
+    }
+
     /// Draws the view.
     pub fn ui(&mut self, ui: &mut egui::Ui, runner: &SimRunner) {
         let channel = runner
@@ -267,12 +360,15 @@ impl SpectrogramView {
                 c.sample_rate
             )
         });
-        ui.horizontal(|ui| {
-            ui.label(format!(
-                "Spectrogram of {channel} ({unit}), {window}, colour: dB below the peak (range {DB_RANGE} dB)"
-            ));
+        ui.horizontal_wrapped(|ui| {
+            ui.label(format!("Spectrogram of {channel} ({unit}), {window}"));
             ui.separator();
-            ui.label(format!("1/rev amplitude now {:.3e} {unit}", self.one_per_rev));
+            self.scale_picker(ui, unit);
+            ui.separator();
+            ui.label(format!(
+                "1/rev amplitude now {:.3e} {unit}",
+                self.one_per_rev
+            ));
         });
         let history = runner.history();
         let omega = runner.channel_index("omega");
@@ -385,6 +481,34 @@ mod tests {
         }
         levels.update(&stream, epoch + 1, bins);
         assert_eq!(levels.db, all_levels(&stream, bins));
+    }
+
+    /// Below the peak, a run ten times stronger looks the same; on an absolute scale it sits
+    /// 20·log10(10) = 20 dB, a third of the 60 dB bar, higher.
+    #[test]
+    fn an_absolute_scale_compares_runs_and_a_relative_one_does_not() {
+        let weak = 20.0 * 0.01_f32.log10();
+        let strong = 20.0 * 0.1_f32.log10();
+        let rel = ColourScale::BelowPeak;
+        assert!((rel.fraction(weak, weak) - 1.0).abs() < 1e-6);
+        assert!((rel.fraction(strong, strong) - 1.0).abs() < 1e-6);
+        let abs = ColourScale::Absolute { top_db: 0.0 };
+        let (fw, fs) = (abs.fraction(weak, weak), abs.fraction(strong, strong));
+        assert!((fw - (1.0 - 40.0 / 60.0)).abs() < 1e-6, "{fw}");
+        assert!((fs - fw - 20.0 / 60.0).abs() < 1e-6, "{fs} {fw}");
+        // Switching keeps the top at or just above the peak, on a 10 dB step.
+        assert_eq!(
+            absolute_above(-23.4),
+            ColourScale::Absolute { top_db: -20.0 }
+        );
+        assert_eq!(
+            absolute_above(-600.0),
+            ColourScale::Absolute { top_db: 0.0 }
+        );
+        assert_eq!(
+            absolute_above(f32::NAN),
+            ColourScale::Absolute { top_db: 0.0 }
+        );
     }
 
     #[test]

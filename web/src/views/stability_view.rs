@@ -3,7 +3,7 @@
 //! e.g. with one lag damper out), with the unstable band shaded.
 
 use super::analysis_task::{AnalysisKind, SlicedAnalysis};
-use egui_plot::{HLine, Legend, Line, MarkerShape, Plot, Points};
+use egui_plot::{HLine, Legend, Line, MarkerShape, Plot, Points, VLine};
 use rotorlab::analysis::StabilityPoint;
 use rotorlab::scenario::Scenario;
 
@@ -148,6 +148,8 @@ pub struct StabilityView {
     /// Number of speeds.
     pub steps: usize,
     analysis: SlicedAnalysis,
+    /// The rotor speed the student clicked on the plot this frame, rad/s (the app sets Ω to it).
+    pub picked_speed: Option<f64>,
 }
 
 impl Default for StabilityView {
@@ -157,6 +159,7 @@ impl Default for StabilityView {
             to: 40.0,
             steps: 37,
             analysis: SlicedAnalysis::default(),
+            picked_speed: None,
         }
     }
 }
@@ -222,7 +225,9 @@ impl StabilityView {
     }
 
     /// Draws the view.
-    pub fn ui(&mut self, ui: &mut egui::Ui) {
+    /// Draws the view; `omega_now` (rad/s) is marked, and a click on the plot sets Ω there
+    /// ([`picked_speed`](Self::picked_speed)).
+    pub fn ui(&mut self, ui: &mut egui::Ui, omega_now: Option<f64>) {
         ui.horizontal_wrapped(|ui| {
             super::omega_sweep_ui(ui, &mut self.from, &mut self.to, &mut self.steps, 200);
             self.analysis.progress_ui(ui);
@@ -242,7 +247,7 @@ impl StabilityView {
             .analysis
             .task()
             .map_or(&[][..], |t| t.stability_failures());
-        Plot::new("stability")
+        let plot = Plot::new("stability")
             .legend(Legend::default())
             .x_axis_label("rotor speed Ω (rad/s)")
             .y_axis_label("max real part (1/s)")
@@ -275,7 +280,18 @@ impl StabilityView {
                             .shape(MarkerShape::Cross),
                     );
                 }
+                if let Some(w) = omega_now {
+                    plot_ui.vline(
+                        VLine::new(format!("Ω now ({w:.1} rad/s)"), w)
+                            .color(egui::Color32::from_rgb(240, 220, 120))
+                            .style(egui_plot::LineStyle::dashed_loose()),
+                    );
+                }
             });
+        self.picked_speed = super::clicked_speed(&plot).map(super::round_speed);
+        plot.response.on_hover_text(
+            "Click to set the rotor speed Ω there (the run starts again from t = 0)",
+        );
         if let Some(p) = points.last() {
             ui.label(format!(
                 "last point: Ω = {:.2} rad/s, max Re = {:.4} 1/s ({}, {})",

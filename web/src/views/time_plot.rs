@@ -11,6 +11,8 @@ pub struct TimePlot {
     pub channels: Vec<String>,
     /// Width of the auto-scroll window, s (0 shows the whole history).
     pub window: f64,
+    /// Most points a line is drawn with (the lighter mode's), or every recorded row.
+    pub max_points: Option<usize>,
     pick: String,
 }
 
@@ -20,6 +22,7 @@ impl TimePlot {
         Self {
             channels: channels.iter().map(|c| (*c).to_owned()).collect(),
             window: 10.0,
+            max_points: None,
             pick: String::new(),
         }
     }
@@ -29,8 +32,10 @@ impl TimePlot {
         let Self {
             channels,
             window,
+            max_points,
             pick,
         } = self;
+        let max_points = *max_points;
         ui.horizontal_wrapped(|ui| {
             ui.label("Channels:");
             let mut remove = None;
@@ -101,7 +106,11 @@ impl TimePlot {
                 .show(ui, |plot_ui| {
                     for (name, i) in members {
                         let label = format!("{name} ({unit})");
-                        plot_ui.line(Line::new(label, history.series(0, *i, t_min)));
+                        let points = match max_points {
+                            Some(m) => history.series_at_most(0, *i, t_min, m),
+                            None => history.series(0, *i, t_min),
+                        };
+                        plot_ui.line(Line::new(label, points));
                     }
                 });
             if !last {

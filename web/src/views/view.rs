@@ -30,6 +30,11 @@ pub trait View {
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &ViewContext);
 }
 
+/// The main rotor's speed set-point, rad/s (the Ω the fan and stability plots mark).
+fn omega_set(scenario: &Scenario) -> Option<f64> {
+    scenario.helicopter().map(|h| h.rotor.speed.omega_set)
+}
+
 /// Says that the run is missing, for the views that draw it.
 fn no_run(ui: &mut egui::Ui) {
     ui.label("No run to show: the scenario cannot be built (see the notice above).");
@@ -63,8 +68,9 @@ impl View for ModesView {
             ctx.clock_ms,
         );
     }
-    fn ui(&mut self, ui: &mut egui::Ui, _ctx: &ViewContext) {
-        ModesView::ui(self, ui);
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &ViewContext) {
+        let current = ctx.scenario.get(self.param_key()).ok();
+        ModesView::ui(self, ui, current);
     }
 }
 
@@ -80,7 +86,7 @@ impl View for CampbellView {
     }
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &ViewContext) {
         let blades = ctx.scenario.helicopter().map_or(0, |h| h.rotor.blade_count);
-        CampbellView::ui(self, ui, blades);
+        CampbellView::ui(self, ui, blades, omega_set(ctx.scenario));
     }
 }
 
@@ -94,8 +100,8 @@ impl View for StabilityView {
             ctx.clock_ms,
         );
     }
-    fn ui(&mut self, ui: &mut egui::Ui, _ctx: &ViewContext) {
-        StabilityView::ui(self, ui);
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &ViewContext) {
+        StabilityView::ui(self, ui, omega_set(ctx.scenario));
     }
 }
 
