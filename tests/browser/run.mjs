@@ -478,6 +478,26 @@ async function testPhone(base) {
   } finally {
     await context.close();
   }
+  // A small laptop (1024×600): the side panel, the 3D view and a plot of usable size, the top
+  // bar within the width.
+  console.log("\n# small laptop (1024×600, WebGL2)");
+  const small = await launch(BASE_FLAGS, { width: 1024, height: 600 });
+  try {
+    const { page, lines } = await openLesson(small.context, base, "lesson=modes");
+    await page.waitForTimeout(2000);
+    const st = await status(page);
+    const view = widget(st, "view3d"), plot = widget(st, "plot"), light = widget(st, "light"), lesson = widget(st, "lesson");
+    await page.screenshot({ path: path.join(outDir, "laptop-1024x600-modes.png") });
+    check(view && plot && lesson && view[2] > 500 && view[3] > 150 && plot[3] > 150 && plot[1] + 100 < 600,
+      `1024×600: the lesson panel, a 3D view (${view && view.slice(2).map(Math.round).join("×")}) and a plot (${plot && plot.slice(2).map(Math.round).join("×")} px) on one screen`);
+    check(!!light && light[0] + light[2] <= 1024, `1024×600: the top bar fits the width (its last control ends at ${light && Math.round(light[0] + light[2])} px)`);
+    check(lines.filter(isError).length === 0, "1024×600: no console errors", lines.join("\n"));
+    await page.close();
+  } catch (err) {
+    check(false, `small laptop: ${err.message}`);
+  } finally {
+    await small.context.close();
+  }
 }
 
 // The page's wasm build against the golden runs the native tests hold to

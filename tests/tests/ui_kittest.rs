@@ -636,3 +636,51 @@ fn every_lesson_panel_draws_with_everything_open() {
         }
     }
 }
+
+/// "Heavier blade against balanced" in one look: pin the spin-up run, open the balanced preset
+/// and run it; the spectrogram draws the pinned run below on the same (now absolute) colours,
+/// the time history draws it dashed; Unpin forgets it; another lesson starts without it.
+#[test]
+fn a_pinned_run_is_drawn_beside_the_next_one() {
+    let mut h = playing("lesson=spinup&speed=10");
+    h.run_steps(60);
+    h.get_by_label("Pin this run").click();
+    h.run_steps(2);
+    let label = h.state().pinned_run().expect("pinned").to_owned();
+    assert!(
+        label.starts_with("seed-spinup") && label.contains("t = "),
+        "{label}"
+    );
+    h.get_by_label("Preset").click();
+    h.run_steps(2);
+    h.get_by_label("balanced").click();
+    h.run_steps(2);
+    assert_eq!(h.state().preset(), "balanced");
+    assert_eq!(
+        h.state().pinned_run(),
+        Some(label.as_str()),
+        "kept across presets"
+    );
+    h.get_by_label("Play").click();
+    h.run_steps(30);
+    h.get_by_label_contains("Pinned run: seed-spinup");
+    // Pinning made the colour scale absolute (its top level shows).
+    h.get_by_label("top");
+    h.get_by_label("Time history").click();
+    h.run_steps(2);
+    h.get_by_label_contains("Dashed: the pinned run");
+    h.get_by_label("Unpin").click();
+    h.run_steps(2);
+    assert!(h.state().pinned_run().is_none());
+    h.get_by_label("Pin this run").click();
+    h.run_steps(1);
+    h.get_by_label("Lesson").click();
+    h.run_steps(2);
+    h.get_by_label(Lesson::from_id("offset").unwrap().title())
+        .click();
+    h.run_steps(2);
+    assert!(
+        h.state().pinned_run().is_none(),
+        "a new lesson starts afresh"
+    );
+}

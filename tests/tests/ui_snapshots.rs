@@ -128,6 +128,47 @@ fn the_other_tabs_match_their_snapshots() {
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
+/// The balanced rotor against the pinned spin-up run (unequal blades), as lesson 1 suggests:
+/// the live spectrogram above, the pinned one below on the same absolute colours.
+#[test]
+fn a_comparison_with_a_pinned_run_matches_its_snapshot() {
+    let mut h = harness("lesson=spinup&speed=10");
+    start(&mut h);
+    h.run_steps(60);
+    h.get_by_label("Pin this run").click();
+    h.run_steps(1);
+    h.get_by_label("Preset").click();
+    h.run_steps(2);
+    h.get_by_label("balanced").click();
+    h.run_steps(2);
+    start(&mut h);
+    h.run_steps(60);
+    h.snapshot("compare-spinup-spectrogram");
+}
+
+/// The modes lesson on a small laptop (1024×600): panel, 3D view, locus and mode table fit.
+#[test]
+fn a_small_laptop_window_matches_its_snapshot() {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1024.0, 600.0))
+        .with_step_dt(1.0 / 60.0)
+        .wgpu()
+        .build_eframe(|cc| {
+            RotorLabApp::new(
+                cc,
+                AppOptions {
+                    url_fragment: "lesson=modes".to_owned(),
+                    url_sink: None,
+                    clock_ms: Box::new(|| 0.0),
+                    save_file: None,
+                },
+            )
+        });
+    start(&mut h);
+    h.run_steps(20);
+    h.snapshot("laptop-1024x600-modes");
+}
+
 /// A run past the physical range (ground resonance, lag dampers off): stopped, with the reason
 /// over the 3D view.
 #[test]

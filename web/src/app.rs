@@ -281,10 +281,14 @@ impl RotorLabApp {
         // Another preset of the same lesson is a comparison: the views stay as the student set
         // them (the open tab, the spectrogram's colour scale).
         let (tab, all_tabs, explain_shown) = (self.tab, self.all_tabs, self.explain_shown);
-        let scale = self.views.spectrogram.scale;
+        // and a pinned run stays pinned: comparing presets is what it is for.
+        let spectrogram =
+            std::mem::replace(&mut self.views.spectrogram, SpectrogramView::new(0, 0.0));
+        let reference = self.views.time_plot.reference.take();
         self.lesson_views();
         (self.tab, self.all_tabs, self.explain_shown) = (tab, all_tabs, explain_shown);
-        self.views.spectrogram.scale = scale;
+        self.views.spectrogram.keep_from(spectrogram);
+        self.views.time_plot.reference = reference;
     }
 
     pub(crate) fn report(&mut self, problems: Vec<String>) {
@@ -346,6 +350,57 @@ impl RotorLabApp {
             }
         }
         tabs
+    }
+
+    /// Pins the run shown now for comparison (its time history and spectrogram), labelled by
+    /// its preset, its changes and the time it reached.
+    pub(crate) fn pin_run(&mut self) {
+        let label = self.run_label();
+        if let Ok(r) = self.session.runner() {
+            self.views.time_plot.reference = Some(crate::views::PinnedRun::of(r, label.clone()));
+        }
+        self.views.spectrogram.pin(label);
+    }
+
+    /// Forgets the pinned run.
+    pub(crate) fn unpin_run(&mut self) {
+        self.views.time_plot.reference = None;
+        self.views.spectrogram.unpin();
+    }
+
+    /// The pinned run's label, if one is pinned.
+    pub fn pinned_run(&self) -> Option<&str> {
+        self.views
+            .time_plot
+            .reference
+            .as_ref()
+            .map(|r| r.label.as_str())
+    }
+
+    /// The run in a few words: its preset, its changes and the time it reached.
+    fn run_label(&self) -> String {
+        let changes: Vec<String> = self
+            .session
+            .overrides()
+            .iter()
+            .map(|(k, v)| format!("{k} = {v}"))
+            .collect();
+        let changes = if changes.is_empty() {
+            String::new()
+        } else {
+            let all = changes.join(", ");
+            let short: String = all.chars().take(60).collect();
+            if short.len() < all.len() {
+                format!(", {short}…")
+            } else {
+                format!(", {all}")
+            }
+        };
+        format!(
+            "{}{changes}, t = {:.1} s",
+            self.session.preset,
+            self.sim_time()
+        )
     }
 
     /// Whether the lighter drawing mode is on.
@@ -686,6 +741,7 @@ impl RotorLabApp {
             light: self.light,
             slow_offer: self.frame_rate.is_slow() && !self.light,
             waiting_to_start: self.waiting_to_start(),
+            pinned_run: self.pinned_run().map(str::to_owned),
             explain_shown: self.explain_shown,
             tabs: self
                 .shown_tabs()

@@ -8,6 +8,9 @@ use crate::params::{self, Group, all_params};
 use crate::plot_export::ExportTarget;
 use crate::render::{SceneCallback, SceneFrame};
 
+/// Smallest height of a control on a phone, points (CSS px).
+const TOUCH_TARGET: f32 = 36.0;
+
 /// Height of a plot tab on a phone, where the tab scrolls (CSS px).
 const NARROW_TAB_HEIGHT: f32 = 480.0;
 
@@ -25,6 +28,14 @@ impl RotorLabApp {
     /// Lays out the whole window.
     pub(crate) fn panels(&mut self, ui: &mut egui::Ui) {
         let narrow = ui.available_width() < Self::NARROW_WIDTH;
+        if narrow {
+            // A phone: touch targets of at least 36 points (Apple and Google ask for 44 px and
+            // 48 dp; egui's default is 18).
+            let spacing = &mut ui.style_mut().spacing;
+            spacing.interact_size.y = spacing.interact_size.y.max(TOUCH_TARGET);
+            spacing.button_padding = egui::vec2(10.0, 8.0);
+            spacing.item_spacing = egui::vec2(10.0, 8.0);
+        }
         egui::Panel::top("top_bar").show(ui, |ui| self.top_bar(ui, narrow));
         if !self.notices.is_empty() {
             egui::Panel::top("notices").show(ui, |ui| self.notice_banner(ui));
@@ -47,12 +58,10 @@ impl RotorLabApp {
     }
 
     fn top_bar(&mut self, ui: &mut egui::Ui, narrow: bool) {
+        // Wrapped: on a small laptop (1024 px) the readouts go onto a second line rather than
+        // off the edge.
         let bar = |ui: &mut egui::Ui, add: &mut dyn FnMut(&mut egui::Ui)| {
-            if narrow {
-                ui.horizontal_wrapped(|ui| add(ui));
-            } else {
-                ui.horizontal(|ui| add(ui));
-            }
+            ui.horizontal_wrapped(|ui| add(ui));
         };
         bar(ui, &mut |ui| {
             ui.strong("RotorLab");
@@ -253,6 +262,37 @@ impl RotorLabApp {
             self.note_widget("reset_preset", r.rect);
             if !self.session.overrides().is_empty() {
                 ui.label(format!("{} change(s)", self.session.overrides().len()));
+            }
+        });
+        // Compare: pin this run, change something (or pick another preset), run again, and the
+        // time history and spectrogram show both.
+        ui.horizontal_wrapped(|ui| {
+            let pinned = self.pinned_run().map(str::to_owned);
+            let r = ui
+                .button(if pinned.is_some() {
+                    "Pin this run instead"
+                } else {
+                    "Pin this run"
+                })
+                .on_hover_text(
+                    "Keeps this run to compare with: after a change, the time history draws it \
+                     dashed and the spectrogram draws it below, on the same colours",
+                );
+            self.note_widget("pin", r.rect);
+            if r.clicked() {
+                self.pin_run();
+            }
+            if let Some(label) = pinned {
+                let r = ui.small_button("Unpin");
+                self.note_widget("unpin", r.rect);
+                if r.clicked() {
+                    self.unpin_run();
+                }
+                ui.label(
+                    egui::RichText::new(format!("comparing with {label}"))
+                        .small()
+                        .weak(),
+                );
             }
         });
         ui.separator();
@@ -790,10 +830,15 @@ impl RotorLabApp {
             let d = response.drag_delta();
             self.camera.pan(d.x, d.y);
         }
-        if response.hovered() {
+        if response.hovered() || response.dragged() {
             let scroll = ui.input(|i| i.smooth_scroll_delta.y);
             if scroll != 0.0 {
                 self.camera.zoom(scroll);
+            }
+            // Two fingers pinching on a touch screen (or Ctrl + wheel) zoom too.
+            let pinch = ui.input(|i| i.zoom_delta());
+            if pinch != 1.0 {
+                self.camera.zoom_by(pinch);
             }
         }
         let painter = ui.painter_at(rect);

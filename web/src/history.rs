@@ -2,6 +2,7 @@
 //! at construction; recording a sample allocates nothing.
 
 /// The last `capacity` samples of every channel, recorded every `stride` simulation steps.
+#[derive(Clone)]
 pub struct History {
     channels: usize,
     capacity: usize,

@@ -61,6 +61,8 @@ pub struct PageStatus {
     pub slow_offer: bool,
     /// The run waits at t = 0 for its first Play.
     pub waiting_to_start: bool,
+    /// The label of the run pinned for comparison, if any.
+    pub pinned_run: Option<String>,
     /// The lesson's "Explain" step is shown.
     pub explain_shown: bool,
     /// Titles of the plot tabs offered, in order.

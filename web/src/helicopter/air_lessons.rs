@@ -1,7 +1,7 @@
 //! The helicopter's lessons in air (paper 001's five-blade rotor on a fixed base, blade-element
 //! aerodynamics on): thrust against collective beside momentum theory, flapping in forward
 //! flight, and the loads a balanced or unbalanced rotor passes to its base. The physics behind
-//! each is in `docs/model.md` §8.
+//! each is in `docs/model.md` §7.11–§7.13.
 
 use crate::lesson::{LessonSpec, Tab, TeacherNotes};
 use rotorlab::scenario::ModelKind;
@@ -108,14 +108,16 @@ pub const BASE_LOADS: LessonSpec = LessonSpec {
     model: ModelKind::Helicopter,
     preset: "five-blade-hover",
     tabs: &[Tab::Spectrogram, Tab::TimeHistory],
-    spectrogram_channel: "hub_my",
+    // A heavier blade shows as 1/rev in the in-plane hub force; the hub moments see it mostly at
+    // 2/rev (docs/model.md §7.13), so the spectrogram watches the force.
+    spectrogram_channel: "hub_fx",
     settings: &[("air.wind_x", "-50")],
     key_params: &["air.wind_x", "rotor.collective"],
     plotted_channels: &["hub_fz", "hub_mx", "hub_my"],
     text: [
         "Predict: in forward flight every blade sees a load that changes once per revolution, and more. Which of those frequencies reach the base of a balanced five-blade rotor?",
-        "Try: watch the spectrogram of the base pitch moment: only the 5/rev line stands out. Then make one blade heavier in the blade table (or give it a pitch offset) and watch a 1/rev line appear.",
-        "Explain: in the fixed frame the blades' loads add up. For N identical blades spaced 2π/N apart, every harmonic of the blade load cancels at the hub except multiples of N/rev (the p·N/rev loads, and the blade harmonics pN ± 1 through the hub moments). A dissimilar blade breaks the symmetry: its extra load comes round once per revolution, so the base feels 1/rev, the vibration a track-and-balance crew hunts.",
+        "Try: watch the spectrogram of the base's fore–aft force (hub_fx): once the start-up transient has died (a few seconds), only the 5/rev line stands out. Then make one blade heavier in the blade table and watch a strong 1/rev line appear, about 3.9 kN for each extra kilogram. In the time history the base moments (hub_mx, hub_my) gain mostly a small 2/rev ripple instead.",
+        "Explain: in the fixed frame the blades' loads add up. For N identical blades spaced 2π/N apart, every harmonic of the blade load cancels at the hub except multiples of N/rev (the p·N/rev loads, and the blade harmonics pN ± 1 through the in-plane forces and the hub moments). A heavier blade breaks the symmetry: it moves the rotor's centre of mass off the shaft, and its extra centrifugal pull, Δm·(e + r_g)·Ω², comes round once per revolution, so the base feels a 1/rev force, the vibration a track-and-balance crew hunts. The base moments see the extra mass mostly at 2/rev: the heavier blade flaps with the others at 1/rev, which takes an extra once-per-revolution vertical force at its hinge (a 1/rev in hub_fz), and at the hinge offset that force is a moment turning with the rotor, which the fixed frame sees at 0/rev and 2/rev (about 46 N·m per kg at 50 m/s, beside a 1/rev of only about 4 N·m).",
     ],
     exaggeration: 3.0,
     fan: (5.0, 50.0, false),
@@ -123,8 +125,8 @@ pub const BASE_LOADS: LessonSpec = LessonSpec {
         goals: "Students see that the hub acts as a filter: the loads of N identical, evenly spaced blades cancel there except at multiples of N/rev, so a balanced five-blade rotor shakes its base only at 5/rev. They learn that any dissimilar blade breaks the cancellation and brings back low harmonics, the 1/rev that track-and-balance work removes.",
         questions: &[
             (
-                "Which lines did the Spectrogram of hub_my show for the balanced rotor, and at what frequency?",
-                "Only the 5/rev line, at 5 × 35.374/2π ≈ 28.2 Hz, although in the 50 m/s wind (μ ≈ 0.23) every blade's load varies at 1/rev, 2/rev and more. Nothing shows at 1/rev (5.6 Hz).",
+                "Which lines did the Spectrogram of hub_fx show for the balanced rotor, and at what frequency?",
+                "Only the 5/rev line, at 5 × 35.374/2π ≈ 28.2 Hz (about 5 N; hub_my has 21 N·m there), although in the 50 m/s wind (μ ≈ 0.23) every blade's load varies at 1/rev, 2/rev and more. Nothing shows at 1/rev (5.6 Hz).",
             ),
             (
                 "Why do the blades' 1/rev, 2/rev … loads cancel at the hub?",
@@ -132,7 +134,7 @@ pub const BASE_LOADS: LessonSpec = LessonSpec {
             ),
             (
                 "What appeared when you made one blade heavier, and in which channels is it strongest?",
-                "The rotor's centre of mass leaves the shaft, giving a 1/rev in-plane force Δm·(e + r_g)·Ω² = Δm × 3.15 m × 35.374² ≈ 3.9 kN for each extra kilogram, strongest in hub_fx and hub_fy. In hub_my it shows only weakly, through the heavier blade's different flapping: its different coning reaches the fixed frame as a 1/rev moment and its different once-per-revolution flapping as a 2/rev moment.",
+                "A 1/rev line in hub_fx, as in hub_fy: the rotor's centre of mass leaves the shaft, giving a 1/rev in-plane force Δm·(e + r_g)·Ω² = Δm × 3.15 m × 35.374² ≈ 3.9 kN for each extra kilogram. The moments hub_mx and hub_my gain mostly a 2/rev line, about 46 N·m per kg at 50 m/s, and only about 4 N·m at 1/rev, beside their 21 N·m at 5/rev. The heavier blade flaps with the others (about 0.10 rad at 1/rev in this wind), so its extra mass needs an extra 1/rev vertical force at its hinge, about 385 N per kg (the 1/rev in hub_fz); at the hinge offset e = 0.24 m that is a 1/rev moment in the rotating hub, which the fixed frame sees half at 0/rev and half at 2/rev (0.24 m × 385 N/2 ≈ 46 N·m). In hover, with no 1/rev flapping, the 2/rev goes.",
             ),
             (
                 "What does a track-and-balance crew do with these lines on a real helicopter?",

@@ -48,6 +48,13 @@ impl OrbitCamera {
         self.distance = (self.distance * factor).clamp(Self::MIN_DISTANCE, Self::MAX_DISTANCE);
     }
 
+    /// Zooms by a factor (a pinch's: above 1 zooms in).
+    pub fn zoom_by(&mut self, factor: f32) {
+        if factor.is_finite() && factor > 0.0 {
+            self.distance = (self.distance / factor).clamp(Self::MIN_DISTANCE, Self::MAX_DISTANCE);
+        }
+    }
+
     /// Moves the target in the view plane by a drag of (dx, dy) points.
     pub fn pan(&mut self, dx: f32, dy: f32) {
         let forward = (self.target - self.eye()).normalize_or_zero();
@@ -118,5 +125,14 @@ mod tests {
         assert_eq!(cam.distance, OrbitCamera::MAX_DISTANCE);
         cam.drag(0.0, 1e6);
         assert!(cam.pitch <= 1.5);
+        // A pinch: spreading the fingers to twice their distance halves the camera's.
+        let mut cam = OrbitCamera::framing(4.4);
+        let d = cam.distance;
+        cam.zoom_by(2.0);
+        assert!((cam.distance - 0.5 * d).abs() < 1e-5);
+        for bad in [0.0, -1.0, f32::NAN, f32::INFINITY] {
+            cam.zoom_by(bad);
+        }
+        assert!((cam.distance - 0.5 * d).abs() < 1e-5);
     }
 }

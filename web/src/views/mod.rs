@@ -14,7 +14,7 @@ pub use campbell_view::CampbellView;
 pub use modes_view::{ModesView, Selection};
 pub use spectrogram_view::SpectrogramView;
 pub use stability_view::StabilityView;
-pub use time_plot::TimePlot;
+pub use time_plot::{PinnedRun, TimePlot};
 pub use view::{ViewContext, Views};
 
 /// Adds `widget` after a text `label` that names it for screen readers and UI tests.

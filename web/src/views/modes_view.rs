@@ -233,6 +233,95 @@ impl ModesView {
             .collect()
     }
 
+    /// The root-locus plot of `size` (width, height, points): the families' roots with their
+    /// arrows, the rings of the current value, the selected root; `hovered` gets the root under
+    /// the pointer.
+    #[allow(clippy::too_many_arguments)]
+    fn locus_plot(
+        &self,
+        ui: &mut egui::Ui,
+        (width, height): (f32, f32),
+        points: &[LocusPoint],
+        families: &[Family],
+        now: Option<(usize, f64)>,
+        unit_axis: &str,
+        hovered: &mut Option<(f64, Selection)>,
+    ) -> egui::Response {
+        Plot::new("root_locus")
+            .width(width)
+            .height(height)
+            .x_axis_label(format!("real part{unit_axis}"))
+            .y_axis_label(format!("imaginary part{unit_axis}"))
+            .show(ui, |plot_ui| {
+                for (name, color, pts) in families {
+                    let xy: Vec<[f64; 2]> = pts.iter().map(|(_, c)| *c).collect();
+                    plot_ui.points(
+                        Points::new(name.as_str(), xy)
+                            .color(*color)
+                            .radius(2.5)
+                            .shape(MarkerShape::Circle),
+                    );
+                    // Which way the root moves as the parameter grows: an arrow along the
+                    // branch near its middle.
+                    if let Some((a, b)) = middle_step(pts) {
+                        plot_ui.arrows(
+                            Arrows::new(format!("{name} →"), vec![a], vec![b])
+                                .color(*color)
+                                .highlight(true)
+                                .tip_length(10.0),
+                        );
+                    }
+                }
+                if let Some((i, _)) = now {
+                    let rings: Vec<[f64; 2]> = families
+                        .iter()
+                        .flat_map(|(_, _, pts)| {
+                            pts.iter().filter(|(k, _)| *k == i).map(|(_, c)| *c)
+                        })
+                        .collect();
+                    plot_ui.points(
+                        Points::new("now", rings)
+                            .color(egui::Color32::WHITE)
+                            .radius(6.0)
+                            .filled(false)
+                            .shape(MarkerShape::Circle),
+                    );
+                }
+                if let Some((p, m)) = self.selected_mode() {
+                    plot_ui.points(
+                        Points::new("selected", vec![self.coords(p, m)])
+                            .color(egui::Color32::WHITE)
+                            .radius(6.0)
+                            .shape(MarkerShape::Diamond),
+                    );
+                }
+                if let Some(pointer) = plot_ui.pointer_coordinate() {
+                    let t = plot_ui.transform();
+                    let screen = t.position_from_point(&pointer);
+                    for (pi, p) in points.iter().enumerate() {
+                        for (bi, m) in p.modes.iter().enumerate() {
+                            if m.im < 0.0 || (self.rotor_only && !self.is_shown(m)) {
+                                continue;
+                            }
+                            let c = self.coords(p, m);
+                            let s = t.position_from_point(&egui_plot::PlotPoint::new(c[0], c[1]));
+                            let d = s.distance(screen) as f64;
+                            if d < 12.0 && hovered.is_none_or(|(best, _)| d < best) {
+                                *hovered = Some((
+                                    d,
+                                    Selection {
+                                        point: pi,
+                                        branch: bi,
+                                    },
+                                ));
+                            }
+                        }
+                    }
+                }
+            })
+            .response
+    }
+
     /// Draws the view; `current` is the swept parameter's value in the scenario now (its roots
     /// are ringed).
     pub fn ui(&mut self, ui: &mut egui::Ui, current: Option<f64>) {
@@ -325,87 +414,15 @@ impl ModesView {
             let width = ui.available_width() - TABLE_WIDTH - 12.0;
             let height = ui.available_height().clamp(160.0, 900.0);
             ui.horizontal_top(|ui| {
-                let mut plot = |ui: &mut egui::Ui| {
-                    let response = Plot::new("root_locus")
-                        .width(width)
-                        .height(height)
-                        .x_axis_label(format!("real part{unit_axis}"))
-                        .y_axis_label(format!("imaginary part{unit_axis}"))
-                        .show(ui, |plot_ui| {
-                            for (name, color, pts) in &families {
-                                let xy: Vec<[f64; 2]> = pts.iter().map(|(_, c)| *c).collect();
-                                plot_ui.points(
-                                    Points::new(name.as_str(), xy)
-                                        .color(*color)
-                                        .radius(2.5)
-                                        .shape(MarkerShape::Circle),
-                                );
-                                // Which way the root moves as the parameter grows: an arrow along the
-                                // branch near its middle.
-                                if let Some((a, b)) = middle_step(pts) {
-                                    plot_ui.arrows(
-                                        Arrows::new(format!("{name} →"), vec![a], vec![b])
-                                            .color(*color)
-                                            .highlight(true)
-                                            .tip_length(10.0),
-                                    );
-                                }
-                            }
-                            if let Some((i, _)) = now {
-                                let rings: Vec<[f64; 2]> = families
-                                    .iter()
-                                    .flat_map(|(_, _, pts)| {
-                                        pts.iter().filter(|(k, _)| *k == i).map(|(_, c)| *c)
-                                    })
-                                    .collect();
-                                plot_ui.points(
-                                    Points::new("now", rings)
-                                        .color(egui::Color32::WHITE)
-                                        .radius(6.0)
-                                        .filled(false)
-                                        .shape(MarkerShape::Circle),
-                                );
-                            }
-                            if let Some((p, m)) = self.selected_mode() {
-                                plot_ui.points(
-                                    Points::new("selected", vec![self.coords(p, m)])
-                                        .color(egui::Color32::WHITE)
-                                        .radius(6.0)
-                                        .shape(MarkerShape::Diamond),
-                                );
-                            }
-                            if let Some(pointer) = plot_ui.pointer_coordinate() {
-                                let points = &points;
-                                let t = plot_ui.transform();
-                                let screen = t.position_from_point(&pointer);
-                                for (pi, p) in points.iter().enumerate() {
-                                    for (bi, m) in p.modes.iter().enumerate() {
-                                        if m.im < 0.0 || (self.rotor_only && !self.is_shown(m)) {
-                                            continue;
-                                        }
-                                        let c = self.coords(p, m);
-                                        let s = t.position_from_point(&egui_plot::PlotPoint::new(
-                                            c[0], c[1],
-                                        ));
-                                        let d = s.distance(screen) as f64;
-                                        if d < 12.0 && hovered.is_none_or(|(best, _)| d < best) {
-                                            hovered = Some((
-                                                d,
-                                                Selection {
-                                                    point: pi,
-                                                    branch: bi,
-                                                },
-                                            ));
-                                        }
-                                    }
-                                }
-                            }
-                        })
-                        .response;
-
-                    response
-                };
-                let response = plot(ui);
+                let response = self.locus_plot(
+                    ui,
+                    (width, height),
+                    &points,
+                    &families,
+                    now,
+                    unit_axis,
+                    &mut hovered,
+                );
                 ui.vertical(|ui| {
                     ui.set_width(TABLE_WIDTH);
                     super::family_legend(ui, &entries, 2);
@@ -417,93 +434,28 @@ impl ModesView {
             })
             .inner
         } else {
-            super::family_legend(ui, &entries, 2);
-            notes(ui);
-            let width = ui.available_width();
-            let row = ui.text_style_height(&egui::TextStyle::Body) + 6.0;
-            let height = (ui.available_height() - 7.0 * row).max(200.0);
-            let response = {
-                let response = Plot::new("root_locus")
-                    .width(width)
-                    .height(height)
-                    .x_axis_label(format!("real part{unit_axis}"))
-                    .y_axis_label(format!("imaginary part{unit_axis}"))
-                    .show(ui, |plot_ui| {
-                        for (name, color, pts) in &families {
-                            let xy: Vec<[f64; 2]> = pts.iter().map(|(_, c)| *c).collect();
-                            plot_ui.points(
-                                Points::new(name.as_str(), xy)
-                                    .color(*color)
-                                    .radius(2.5)
-                                    .shape(MarkerShape::Circle),
-                            );
-                            // Which way the root moves as the parameter grows: an arrow along the
-                            // branch near its middle.
-                            if let Some((a, b)) = middle_step(pts) {
-                                plot_ui.arrows(
-                                    Arrows::new(format!("{name} →"), vec![a], vec![b])
-                                        .color(*color)
-                                        .highlight(true)
-                                        .tip_length(10.0),
-                                );
-                            }
-                        }
-                        if let Some((i, _)) = now {
-                            let rings: Vec<[f64; 2]> = families
-                                .iter()
-                                .flat_map(|(_, _, pts)| {
-                                    pts.iter().filter(|(k, _)| *k == i).map(|(_, c)| *c)
-                                })
-                                .collect();
-                            plot_ui.points(
-                                Points::new("now", rings)
-                                    .color(egui::Color32::WHITE)
-                                    .radius(6.0)
-                                    .filled(false)
-                                    .shape(MarkerShape::Circle),
-                            );
-                        }
-                        if let Some((p, m)) = self.selected_mode() {
-                            plot_ui.points(
-                                Points::new("selected", vec![self.coords(p, m)])
-                                    .color(egui::Color32::WHITE)
-                                    .radius(6.0)
-                                    .shape(MarkerShape::Diamond),
-                            );
-                        }
-                        if let Some(pointer) = plot_ui.pointer_coordinate() {
-                            let points = &points;
-                            let t = plot_ui.transform();
-                            let screen = t.position_from_point(&pointer);
-                            for (pi, p) in points.iter().enumerate() {
-                                for (bi, m) in p.modes.iter().enumerate() {
-                                    if m.im < 0.0 || (self.rotor_only && !self.is_shown(m)) {
-                                        continue;
-                                    }
-                                    let c = self.coords(p, m);
-                                    let s = t.position_from_point(&egui_plot::PlotPoint::new(
-                                        c[0], c[1],
-                                    ));
-                                    let d = s.distance(screen) as f64;
-                                    if d < 12.0 && hovered.is_none_or(|(best, _)| d < best) {
-                                        hovered = Some((
-                                            d,
-                                            Selection {
-                                                point: pi,
-                                                branch: bi,
-                                            },
-                                        ));
-                                    }
-                                }
-                            }
-                        }
-                    })
-                    .response;
-
-                response
-            };
-            self.mode_table(ui, key, label, unit);
-            response
+            // Stacked, the tab scrolls: the table below the plot is always reachable.
+            let visible = ui.available_height();
+            egui::ScrollArea::vertical()
+                .id_salt("locus_stack")
+                .show(ui, |ui| {
+                    super::family_legend(ui, &entries, 2);
+                    notes(ui);
+                    let width = ui.available_width();
+                    let height = (0.75 * visible).max(220.0);
+                    let response = self.locus_plot(
+                        ui,
+                        (width, height),
+                        &points,
+                        &families,
+                        now,
+                        unit_axis,
+                        &mut hovered,
+                    );
+                    self.mode_table(ui, key, label, unit);
+                    response
+                })
+                .inner
         };
         if let Some((_, sel)) = hovered {
             let p = &points[sel.point];

@@ -97,11 +97,24 @@ pub struct SpectrogramView {
     palette: Palette,
     /// What the top colour means (kept through resets, so runs compare).
     pub scale: ColourScale,
+    /// An earlier run's spectrogram pinned for comparison, drawn below on the same colours.
+    reference: Option<PinnedSpectrogram>,
+}
+
+/// A pinned run's spectrogram: its levels and extent as they were, recoloured when the scale
+/// changes.
+struct PinnedSpectrogram {
+    label: String,
+    levels: ColumnLevels,
+    extent: ([f64; 2], [f64; 2]),
+    texture: Option<egui::TextureHandle>,
+    /// The scale its texture was drawn with.
+    drawn_with: Option<ColourScale>,
 }
 
 /// The spectrogram's held columns in dB (oldest first), each converted from magnitude once,
 /// when it arrives: a frame that brings one new column converts one column, not all 1200.
-#[derive(Default)]
+#[derive(Clone, Default)]
 struct ColumnLevels {
     /// Bins per column.
     bins: usize,
@@ -170,6 +183,21 @@ impl ColumnLevels {
     }
 }
 
+/// The picture of `levels` on colour scale `scale` (below their own peak, or absolute): one
+/// texel per column and bin, the highest frequency on top.
+fn picture(levels: &ColumnLevels, scale: ColourScale, palette: &Palette) -> egui::ColorImage {
+    let (cols, bins) = (levels.len, levels.bins);
+    let mut image = egui::ColorImage::filled([cols, bins], egui::Color32::BLACK);
+    for j in 0..cols {
+        for (k, &db) in levels.column(j).iter().enumerate() {
+            let t = scale.fraction(db, levels.peak_db);
+            // Row 0 is the top of the image: the highest frequency.
+            image.pixels[(bins - 1 - k) * cols + j] = palette.color(t);
+        }
+    }
+    image
+}
+
 /// Viridis sampled at 256 levels, so a texel costs a table look-up.
 struct Palette([egui::Color32; 256]);
 
@@ -207,6 +235,7 @@ impl SpectrogramView {
             levels: ColumnLevels::default(),
             palette: Palette::default(),
             scale: ColourScale::BelowPeak,
+            reference: None,
         }
     }
 
@@ -247,17 +276,7 @@ impl SpectrogramView {
             return;
         }
         self.levels.update(stream, live.epoch, bins);
-        // Peak in dB over what is shown, for the colour scale (never shrinks within a run).
-        let peak = self.levels.peak_db;
-        let mut image = egui::ColorImage::filled([cols, bins], egui::Color32::BLACK);
-        for j in 0..cols {
-            let column = self.levels.column(j);
-            for (k, &db) in column.iter().enumerate() {
-                let t = self.scale.fraction(db, peak);
-                // Row 0 is the top of the image: the highest frequency.
-                image.pixels[(bins - 1 - k) * cols + j] = self.palette.color(t);
-            }
-        }
+        let image = picture(&self.levels, self.scale, &self.palette);
         let options = egui::TextureOptions::NEAREST;
         match &mut self.texture {
             Some(t) => t.set(image, options),
@@ -282,6 +301,38 @@ impl SpectrogramView {
                 self.one_per_rev_max = self.one_per_rev_max.max(a);
             }
         }
+    }
+
+    /// Pins the run shown now for comparison, as `label`; the colour scale becomes absolute (if
+    /// it was relative to each run's peak, the two pictures would not compare). Nothing to pin
+    /// before the first column.
+    pub fn pin(&mut self, label: String) {
+        let Some(extent) = self.extent.filter(|_| self.levels.len > 0) else {
+            return;
+        };
+        if self.scale == ColourScale::BelowPeak {
+            self.scale = absolute_above(self.levels.peak_db);
+            self.revision = u64::MAX;
+        }
+        self.reference = Some(PinnedSpectrogram {
+            label,
+            levels: self.levels.clone(),
+            extent,
+            texture: None,
+            drawn_with: None,
+        });
+    }
+
+    /// Takes over what the student set on `old` (the colour scale, the pinned run): the view of
+    /// another preset of the same lesson.
+    pub fn keep_from(&mut self, old: SpectrogramView) {
+        self.scale = old.scale;
+        self.reference = old.reference;
+    }
+
+    /// Forgets the pinned run.
+    pub fn unpin(&mut self) {
+        self.reference = None;
     }
 
     /// The colour scale: below the run's peak, or absolute in dB re 1 unit with its top level.
@@ -372,7 +423,29 @@ impl SpectrogramView {
         });
         let history = runner.history();
         let omega = runner.channel_index("omega");
+        // With a pinned run, it is drawn below on the same colours and time axis.
+        if let Some(r) = self.reference.as_mut()
+            && r.drawn_with != Some(self.scale)
+        {
+            let image = picture(&r.levels, self.scale, &self.palette);
+            let options = egui::TextureOptions::NEAREST;
+            match &mut r.texture {
+                Some(t) => t.set(image, options),
+                None => {
+                    r.texture = Some(ui.ctx().load_texture("spectrogram_pinned", image, options))
+                }
+            }
+            r.drawn_with = Some(self.scale);
+        }
+        let link = ui.make_persistent_id("spectrogram_time");
+        let live_height = if self.reference.is_some() {
+            0.5 * ui.available_height() - 14.0
+        } else {
+            ui.available_height()
+        };
         Plot::new("spectrogram")
+            .height(live_height.max(80.0))
+            .link_axis(link, [true, true])
             .legend(Legend::default())
             .x_axis_label("time (s)")
             .y_axis_label("frequency (Hz)")
@@ -428,6 +501,28 @@ impl SpectrogramView {
                     }
                 }
             });
+        if let Some(r) = &self.reference {
+            ui.label(
+                egui::RichText::new(format!("Pinned run: {} (same colours)", r.label)).small(),
+            );
+            Plot::new("spectrogram_pinned")
+                .link_axis(link, [true, true])
+                .x_axis_label("time (s)")
+                .y_axis_label("frequency (Hz)")
+                .include_y(0.0)
+                .include_y(self.f_max)
+                .show(ui, |plot_ui| {
+                    if let Some(texture) = &r.texture {
+                        let (tx, fy) = r.extent;
+                        plot_ui.image(PlotImage::new(
+                            "",
+                            texture.id(),
+                            PlotPoint::new(0.5 * (tx[0] + tx[1]), 0.5 * (fy[0] + fy[1])),
+                            egui::vec2((tx[1] - tx[0]) as f32, (fy[1] - fy[0]) as f32),
+                        ));
+                    }
+                });
+        }
     }
 }
 

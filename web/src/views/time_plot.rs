@@ -2,8 +2,42 @@
 //! window: one strip per unit, stacked, with linked time axes, so that channels of different
 //! units never share a y axis.
 
+use crate::history::History;
 use crate::runner::SimRunner;
-use egui_plot::{Legend, Line, Plot};
+use egui_plot::{Legend, Line, LineStyle, Plot};
+
+/// Colours of a strip's lines, in order (a pinned run's line takes its channel's, dashed).
+const LINE_COLOURS: [egui::Color32; 6] = [
+    egui::Color32::from_rgb(235, 110, 100),
+    egui::Color32::from_rgb(90, 160, 240),
+    egui::Color32::from_rgb(120, 200, 110),
+    egui::Color32::from_rgb(240, 190, 70),
+    egui::Color32::from_rgb(190, 130, 230),
+    egui::Color32::from_rgb(90, 200, 200),
+];
+
+/// An earlier run pinned for comparison: drawn dashed beside the live lines, at the same times
+/// since its start.
+#[derive(Clone)]
+pub struct PinnedRun {
+    /// What it was, in a few words (preset, changes, time reached).
+    pub label: String,
+    /// Its channel names (column `i` of `history` is `names[i]`).
+    pub names: Vec<String>,
+    /// Its recorded history.
+    pub history: History,
+}
+
+impl PinnedRun {
+    /// The run of `runner` as it stands now, labelled `label`.
+    pub fn of(runner: &SimRunner, label: String) -> Self {
+        Self {
+            label,
+            names: runner.channel_names().to_vec(),
+            history: runner.history().clone(),
+        }
+    }
+}
 
 /// The time-history view.
 pub struct TimePlot {
@@ -13,6 +47,8 @@ pub struct TimePlot {
     pub window: f64,
     /// Most points a line is drawn with (the lighter mode's), or every recorded row.
     pub max_points: Option<usize>,
+    /// The earlier run drawn beside this one, if one is pinned.
+    pub reference: Option<PinnedRun>,
     pick: String,
 }
 
@@ -23,6 +59,7 @@ impl TimePlot {
             channels: channels.iter().map(|c| (*c).to_owned()).collect(),
             window: 10.0,
             max_points: None,
+            reference: None,
             pick: String::new(),
         }
     }
@@ -33,6 +70,7 @@ impl TimePlot {
             channels,
             window,
             max_points,
+            reference,
             pick,
         } = self;
         let max_points = *max_points;
@@ -75,6 +113,9 @@ impl TimePlot {
             )
             .on_hover_text("Width of the scrolling time window; 0 shows everything recorded");
         });
+        if let Some(r) = reference.as_ref() {
+            ui.label(egui::RichText::new(format!("Dashed: the pinned run ({})", r.label)).small());
+        }
         let history = runner.history();
         let t_now = history.last().map_or(0.0, |r| r[0]);
         let t_min = if *window > 0.0 {
@@ -104,13 +145,30 @@ impl TimePlot {
                 .x_axis_label(if last { "time (s)" } else { "" })
                 .auto_bounds(egui::Vec2b::new(true, true))
                 .show(ui, |plot_ui| {
-                    for (name, i) in members {
+                    for (k, (name, i)) in members.iter().enumerate() {
+                        let colour = LINE_COLOURS[k % LINE_COLOURS.len()];
                         let label = format!("{name} ({unit})");
                         let points = match max_points {
                             Some(m) => history.series_at_most(0, *i, t_min, m),
                             None => history.series(0, *i, t_min),
                         };
-                        plot_ui.line(Line::new(label, points));
+                        plot_ui.line(Line::new(label, points).color(colour));
+                        // The pinned run's line, dashed, over the same times since the start.
+                        if let Some(r) = reference.as_ref()
+                            && let Some(j) = r.names.iter().position(|n| n == name)
+                        {
+                            let pts = match max_points {
+                                Some(m) => r.history.series_at_most(0, j, t_min, m),
+                                None => r.history.series(0, j, t_min),
+                            };
+                            let pts: Vec<[f64; 2]> =
+                                pts.into_iter().take_while(|p| p[0] <= t_now).collect();
+                            plot_ui.line(
+                                Line::new(format!("{name}, pinned run ({unit})"), pts)
+                                    .style(LineStyle::dashed_loose())
+                                    .color(colour.gamma_multiply(0.75)),
+                            );
+                        }
                     }
                 });
             if !last {

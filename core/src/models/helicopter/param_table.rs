@@ -1247,11 +1247,11 @@ pub const BLADE_OVERRIDES: &[ParamInfo] = &[
     ),
     p(
         "pitch",
-        "Pitch offset",
+        "Own pitch",
         "rad",
         PITCH,
         BLADES_GROUP,
-        "This blade's pitch offset from the collective (a mistracked blade).",
+        "This blade's own pitch, in place of the rotor's collective (default: the collective; set it apart to mistrack the blade). A live collective change moves it by the same amount.",
     ),
     p(
         "flap_stiffness",
