@@ -72,6 +72,27 @@ export async function waitReady(page) {
 }
 
 export const status = (page) => page.evaluate(() => window.rotorlab.status());
+
+/** The screen rectangle [x, y, w, h] of the widget the app names `name` in its status. */
+export function widgetRect(st, name) {
+  const w = (st.widgets || []).find(([n]) => n === name);
+  return w ? w[1] : null;
+}
+
+/** Presses the "Start the run" button of a lesson that waits at t = 0 (lessons open paused);
+ * resolves to the status before the click. Throws if the run was not waiting. */
+export async function startRun(page) {
+  const st = await status(page);
+  const r = widgetRect(st, "start");
+  if (!st.waiting_to_start || !r) throw new Error(`the run does not wait for its start (t = ${st.sim_time}, paused ${st.paused})`);
+  await page.mouse.click(r[0] + r[2] / 2, r[1] + r[3] / 2);
+  const t0 = Date.now();
+  while (Date.now() - t0 < 20_000) {
+    if (!(await status(page)).paused) return st;
+    await page.waitForTimeout(50);
+  }
+  throw new Error("the run did not start on its Start button");
+}
 export function median(xs) { const s = [...xs].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; }
 
 /** Least-squares slope of ys against xs. */

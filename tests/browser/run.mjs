@@ -386,6 +386,8 @@ async function testLessons(base, figures) {
     {
       const { page } = await openLesson(context, base, "lesson=spinup");
       try {
+        // Not one of the lesson's own tabs: "More views…" offers it.
+        await clickWidget(page, "more-views");
         await clickWidget(page, "tab:Stability");
         const st = await waitFor(page, "the spin-up stability scan", (s) => s.stability_done, 300_000);
         check(st.stability_missing === 0 && /^(stable at all 37 speeds|unstable for)/.test(st.stability_verdict),

@@ -97,7 +97,7 @@ fn offscreen_render_draws_the_blades() {
     let mut sim = Simulation::new(&scenario).unwrap();
     let poses = sim.body_poses().to_vec();
     let mut instances = Vec::new();
-    HelicopterScene::default().instances(&poses, 1.0, &mut instances);
+    HelicopterScene::default().instances(&poses, &[], 1.0, &mut instances);
     // Look down from high above so blade mid-spans are unoccluded and their screen positions known.
     let camera = OrbitCamera {
         pitch: 1.45,

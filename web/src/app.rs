@@ -762,6 +762,11 @@ impl eframe::App for RotorLabApp {
         );
         let start = (self.clock_ms)();
         let ctx = ui.ctx().clone();
+        // The lighter mode also draws edges without anti-aliasing feathers (about half the
+        // triangles of every line and shape).
+        if ctx.tessellation_options(|o| o.feathering) == self.light {
+            ctx.tessellation_options_mut(|o| o.feathering = !self.light);
+        }
         let dt = f64::from(ctx.input(|i| i.stable_dt));
         self.frame_rate
             .frame(f64::from(ctx.input(|i| i.unstable_dt)));

@@ -854,8 +854,9 @@ impl RotorLabApp {
             {
                 caption = Some(shape.caption.clone());
                 let poses = shape.poses(t);
-                self.mode_scene.instances(poses, 1.0, &mut instances);
+                self.mode_scene.instances(poses, &[], 1.0, &mut instances);
             } else if let Some(r) = self.session.runner_mut() {
+                let tip_path = r.tip_path();
                 let sim = r.simulation_mut();
                 if let Some(trms) = sim.twin_rotor() {
                     self.trms_scene
@@ -870,7 +871,8 @@ impl RotorLabApp {
                         .instances(quad, sim.time(), sim.state(), &mut instances);
                 } else {
                     let poses = sim.body_poses();
-                    self.scene.instances(poses, exaggeration, &mut instances);
+                    self.scene
+                        .instances(poses, &tip_path, exaggeration, &mut instances);
                 }
             }
             // The lighter mode renders fewer pixels and lets the copy into the page scale them.

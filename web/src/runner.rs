@@ -78,6 +78,48 @@ pub struct SimRunner {
     duration: f64,
     /// Simulated time owed to real time but not yet stepped, s.
     backlog: f64,
+    /// Blade 1's tip at every history row (a bladed rotor only), for the 3D view's tip path.
+    tips: TipTrail,
+}
+
+/// Tip positions of the main rotor's first blade at the history rate (world, m, with the time
+/// of each), the newest [`TIP_SAMPLES`]: at 200 Hz a fast rotor's revolution (7 per second) has
+/// about 28 of them, so the path draws as a line rather than as scattered frames' dots.
+#[derive(Default)]
+struct TipTrail {
+    /// (time s, position m), circular; `head` is the next slot to write.
+    samples: Vec<(f64, glam::DVec3)>,
+    head: usize,
+}
+
+/// Tip samples kept (1.28 s at the history rate: a revolution down to 4.9 rad/s).
+const TIP_SAMPLES: usize = 256;
+
+impl TipTrail {
+    fn push(&mut self, t: f64, p: glam::DVec3) {
+        if self.samples.len() < TIP_SAMPLES {
+            self.samples.push((t, p));
+        } else {
+            self.samples[self.head] = (t, p);
+        }
+        self.head = (self.head + 1) % TIP_SAMPLES;
+    }
+
+    fn clear(&mut self) {
+        self.samples.clear();
+        self.head = 0;
+    }
+
+    /// The positions of the last `span` seconds before `now`, oldest first.
+    fn since(&self, now: f64, span: f64) -> Vec<glam::DVec3> {
+        let n = self.samples.len();
+        let start = if n < TIP_SAMPLES { 0 } else { self.head };
+        (0..n)
+            .map(|k| self.samples[(start + k) % n])
+            .filter(|(t, _)| *t >= now - span)
+            .map(|(_, p)| p)
+            .collect()
+    }
 }
 
 impl SimRunner {
@@ -101,6 +143,7 @@ impl SimRunner {
             finished: false,
             duration: scenario.run.duration,
             backlog: 0.0,
+            tips: TipTrail::default(),
         })
     }
 
@@ -194,6 +237,10 @@ impl SimRunner {
             self.steps_since_record = 0;
             self.sim.sample(&mut self.sample);
             self.history.push(&self.sample);
+            let t = self.sim.time();
+            if let Some(tip) = crate::helicopter::scene::first_blade_tip(self.sim.body_poses()) {
+                self.tips.push(t, tip);
+            }
             if let Some(live) = self.spectrogram.as_mut()
                 && let Ok(true) = live.stream.push_sample(self.sample[live.channel])
             {
@@ -241,6 +288,7 @@ impl SimRunner {
         self.sim.sample(&mut self.sample);
         self.history.clear();
         self.history.push(&self.sample);
+        self.tips.clear();
         let first = self.next_record_time();
         if let Some(live) = self.spectrogram.as_mut() {
             let _ = live.stream.reset(first);
@@ -252,6 +300,18 @@ impl SimRunner {
     /// Simulated time of the next history row (and spectrogram sample), s.
     fn next_record_time(&self) -> f64 {
         self.sim.time() + (self.record_stride - self.steps_since_record) as f64 * self.sim.dt()
+    }
+
+    /// Blade 1's tip over the last revolution (at most the samples kept), oldest first, world m:
+    /// the 3D view's tip path. Empty without a bladed rotor.
+    pub fn tip_path(&self) -> Vec<glam::DVec3> {
+        let omega = self.rotor_speed().abs();
+        let revolution = if omega > 1e-3 {
+            std::f64::consts::TAU / omega
+        } else {
+            f64::INFINITY
+        };
+        self.tips.since(self.time(), revolution)
     }
 
     /// Simulated time, s.
@@ -343,6 +403,43 @@ mod tests {
     fn runner() -> SimRunner {
         let scenario = Scenario::preset("seed-spinup").expect("preset");
         SimRunner::new(&scenario).expect("runner")
+    }
+
+    /// The tip path is the last revolution of blade 1's tip, sampled at the history rate: on the
+    /// balanced rotor held at 30 rad/s, 200·2π/30 ≈ 42 samples, each at the tip's distance from
+    /// the shaft and 2π/(30·200) rad of azimuth after the one before.
+    #[test]
+    fn the_tip_path_is_the_last_revolution_at_the_history_rate() {
+        let mut s = Scenario::preset("balanced").expect("preset");
+        s.set("rotor.speed.omega0", "30").unwrap();
+        s.set("rotor.speed.omega_set", "30").unwrap();
+        let mut r = SimRunner::new(&s).expect("runner");
+        for _ in 0..2000 {
+            assert!(r.step_once());
+        }
+        let path = r.tip_path();
+        let expected = HISTORY_RATE * std::f64::consts::TAU / r.rotor_speed();
+        assert!(
+            (path.len() as f64 - expected).abs() <= 2.0,
+            "{} samples for {expected:.1}",
+            path.len()
+        );
+        let radius = |p: &glam::DVec3| (p.x * p.x + p.y * p.y).sqrt();
+        let r0 = radius(&path[0]);
+        assert!(r0 > 4.0, "the tip is {r0} m out");
+        let step = r.rotor_speed() / HISTORY_RATE;
+        for w in path.windows(2) {
+            assert!((radius(&w[1]) - r0).abs() < 0.01 * r0);
+            let turn = w[1].y.atan2(w[1].x) - w[0].y.atan2(w[0].x);
+            let turn = (turn + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+                - std::f64::consts::PI;
+            assert!(
+                (turn.abs() - step).abs() < 0.05 * step,
+                "{turn} rad per sample"
+            );
+        }
+        r.reset();
+        assert!(r.tip_path().len() <= 1, "a reset forgets the path");
     }
 
     #[test]

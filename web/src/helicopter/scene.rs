@@ -1,7 +1,7 @@
 //! Turns the helicopter's body poses from `rotorlab-core` into the solids of the 3D view:
-//! fuselage (or stand carriages), hubs, hinges and blades with per-blade colours, a tip-path
-//! trail of blade 1, and an adjustable exaggeration of the support's motion so that a
-//! millimetre shake can be seen.
+//! fuselage (or stand carriages), hubs, hinges and blades with per-blade colours, the tip path of
+//! blade 1 as a line (from the runner's samples at the history rate), and an adjustable
+//! exaggeration of the support's motion so that a millimetre shake can be seen.
 
 use crate::render::{Instance, Shape};
 use glam::{DMat3, DQuat, DVec3, Mat4, Quat, Vec3};
@@ -16,9 +16,6 @@ pub const BLADE_COLORS: [[f32; 3]; 6] = [
     [0.65, 0.30, 0.80],
     [0.95, 0.50, 0.15],
 ];
-
-/// Points kept in the tip-path trail.
-const TRAIL_POINTS: usize = 160;
 
 fn to_dvec(v: &nalgebra::Vector3<f64>) -> DVec3 {
     DVec3::new(v.x, v.y, v.z)
@@ -61,28 +58,57 @@ impl Rigid {
             pos: self.pos + self.rot * inner.pos,
         }
     }
+
+    /// The point `p` moved by this transform.
+    fn apply(self, p: DVec3) -> DVec3 {
+        self.pos + self.rot * p
+    }
 }
 
-/// Scene state kept between frames: the support's reference pose and the tip trail.
+/// Scene state kept between frames: the support's reference pose.
 #[derive(Default)]
 pub struct HelicopterScene {
     reference: Option<Rigid>,
-    trail: Vec<DVec3>,
-    trail_head: usize,
+}
+
+/// Where the tip of a blade is (world, m): the outer end of its box on the span axis.
+pub fn blade_tip(pose: &BodyPose) -> DVec3 {
+    let body = Rigid::of(pose);
+    let tip = to_dvec(&pose.center) + DVec3::new(0.5 * pose.size.x, 0.0, 0.0);
+    body.pos + body.rot * tip
+}
+
+/// The tip of the main rotor's first blade in `poses`, if there is one (world, m).
+pub fn first_blade_tip(poses: &[BodyPose]) -> Option<DVec3> {
+    poses
+        .iter()
+        .find(|p| {
+            p.kind
+                == BodyKind::Blade {
+                    rotor: RotorKind::Main,
+                    index: 0,
+                }
+        })
+        .map(blade_tip)
 }
 
 impl HelicopterScene {
-    /// Forgets the reference pose and the trail (after a reset or a new preset).
+    /// Forgets the reference pose (after a reset or a new preset).
     pub fn reset(&mut self) {
         self.reference = None;
-        self.trail.clear();
-        self.trail_head = 0;
     }
 
-    /// Appends the solids for `poses` to `out`. The support (fuselage, or the inner stand
-    /// carriage) is drawn with its displacement from its first pose multiplied by `exaggeration`,
-    /// and everything it carries moves with it.
-    pub fn instances(&mut self, poses: &[BodyPose], exaggeration: f64, out: &mut Vec<Instance>) {
+    /// Appends the solids for `poses` to `out`, and the tip path `trail` (world positions of
+    /// blade 1's tip, oldest first, m) as a line that fades with age. The support (fuselage, or
+    /// the inner stand carriage) is drawn with its displacement from its first pose multiplied by
+    /// `exaggeration`, and everything it carries moves with it (the trail too).
+    pub fn instances(
+        &mut self,
+        poses: &[BodyPose],
+        trail: &[DVec3],
+        exaggeration: f64,
+        out: &mut Vec<Instance>,
+    ) {
         let support = poses
             .iter()
             .find(|p| p.kind == BodyKind::Fuselage)
@@ -137,7 +163,7 @@ impl HelicopterScene {
                 ),
             };
             out.push(instance(shape, body, center, size, color));
-            if let BodyKind::Blade { rotor, index } = pose.kind {
+            if let BodyKind::Blade { .. } = pose.kind {
                 // The hinge: a small dark block at the blade root.
                 let hinge = (size.y.max(size.z) * 0.9).max(0.03);
                 out.push(instance(
@@ -147,39 +173,28 @@ impl HelicopterScene {
                     DVec3::splat(hinge),
                     [0.15, 0.15, 0.17],
                 ));
-                if rotor == RotorKind::Main && index == 0 {
-                    let tip = body.pos + body.rot * (center + DVec3::new(0.5 * size.x, 0.0, 0.0));
-                    self.push_trail(tip);
-                }
             }
         }
-        let dot = poses
+        let radius = poses
             .iter()
             .find(|p| matches!(p.kind, BodyKind::Blade { .. }))
-            .map_or(0.05, |p| (p.size.y * 0.35).max(0.02));
-        for p in &self.trail {
-            out.push(instance(
-                Shape::Cube,
-                Rigid {
-                    rot: DQuat::IDENTITY,
-                    pos: *p,
-                },
-                DVec3::ZERO,
-                DVec3::splat(dot),
-                [0.95, 0.45, 0.40],
-            ));
-        }
-    }
-
-    fn push_trail(&mut self, p: DVec3) {
-        if self.trail.len() < TRAIL_POINTS {
-            self.trail.push(p);
-        } else {
-            self.trail[self.trail_head] = p;
-            self.trail_head = (self.trail_head + 1) % TRAIL_POINTS;
+            .map_or(0.02, |p| (p.size.y * 0.12).max(0.01));
+        let n = trail.len();
+        for (k, pair) in trail.windows(2).enumerate() {
+            let (a, b) = (correction.apply(pair[0]), correction.apply(pair[1]));
+            if (b - a).length() < 1e-6 {
+                continue;
+            }
+            // Newest bright, oldest dim.
+            let age = 1.0 - (k + 1) as f32 / n.max(1) as f32;
+            let fade = 1.0 - 0.75 * age;
+            out.push(Instance::rod(a, b, radius, TRAIL_COLOR.map(|c| c * fade)));
         }
     }
 }
+
+/// Colour of the tip-path line at its newest end (linear RGB).
+const TRAIL_COLOR: [f32; 3] = [0.95, 0.45, 0.40];
 
 fn instance(shape: Shape, body: Rigid, center: DVec3, size: DVec3, color: [f32; 3]) -> Instance {
     let pos = body.pos + body.rot * center;
@@ -250,7 +265,7 @@ mod tests {
     fn exaggeration_scales_the_support_displacement_and_carries_the_rotor() {
         let mut scene = HelicopterScene::default();
         let mut out = Vec::new();
-        scene.instances(&[pose(BodyKind::Fuselage, 0.0)], 10.0, &mut out);
+        scene.instances(&[pose(BodyKind::Fuselage, 0.0)], &[], 10.0, &mut out);
         out.clear();
         let blade = BodyKind::Blade {
             rotor: RotorKind::Main,
@@ -259,6 +274,7 @@ mod tests {
         // The fuselage moved 1 mm; the blade with it.
         scene.instances(
             &[pose(BodyKind::Fuselage, 0.001), pose(blade, 0.001)],
+            &[],
             10.0,
             &mut out,
         );
