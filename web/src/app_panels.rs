@@ -61,7 +61,11 @@ impl RotorLabApp {
         // Wrapped: on a small laptop (1024 px) the readouts go onto a second line rather than
         // off the edge.
         let bar = |ui: &mut egui::Ui, add: &mut dyn FnMut(&mut egui::Ui)| {
-            ui.horizontal_wrapped(|ui| add(ui));
+            ui.horizontal_wrapped(|ui| {
+                // A readout moves to the next line whole, never split inside.
+                ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Extend);
+                add(ui)
+            });
         };
         bar(ui, &mut |ui| {
             ui.strong("RotorLab");
@@ -708,7 +712,9 @@ impl RotorLabApp {
     fn central(&mut self, ui: &mut egui::Ui) {
         // A phone gives the plot more of its height, and wraps the tab row.
         let narrow = ui.available_width() < Self::NARROW_WIDTH;
-        let share = if narrow { 0.32 } else { 0.48 };
+        // A short window (a small laptop) gives the plot more of its height too.
+        let short = ui.available_height() < 560.0;
+        let share = if narrow || short { 0.34 } else { 0.48 };
         let height = (ui.available_height() * share).max(160.0);
         let width = ui.available_width();
         ui.allocate_ui(egui::vec2(width, height), |ui| self.view_3d(ui));
@@ -947,10 +953,13 @@ impl RotorLabApp {
                 .on_hover_text("Exaggerates the fuselage (or stand) motion in the 3D view");
             self.note_widget("exaggeration", r.rect);
         });
-        let button = egui::Rect::from_min_size(
-            rect.right_top() + egui::vec2(-158.0, 8.0),
-            egui::vec2(150.0, 22.0),
-        );
+        // Top right; on a narrow view (a phone) bottom right, clear of the motion slider.
+        let corner = if rect.width() < 480.0 {
+            rect.right_bottom() + egui::vec2(-158.0, -30.0)
+        } else {
+            rect.right_top() + egui::vec2(-158.0, 8.0)
+        };
+        let button = egui::Rect::from_min_size(corner, egui::vec2(150.0, 22.0));
         let r = ui
             .put(button, egui::Button::new("Save view as PNG").small())
             .on_hover_text("Saves the 3D view as a PNG image (with this scenario's link inside)");
@@ -961,10 +970,15 @@ impl RotorLabApp {
             self.plot_export
                 .request_next_frame(ExportTarget::View, name, rect, source);
         }
+        let hint = if rect.width() < 480.0 {
+            "drag: rotate · pinch: zoom"
+        } else {
+            "drag: rotate · right-drag: pan · wheel: zoom"
+        };
         painter.text(
             rect.left_bottom() + egui::vec2(8.0, -8.0),
             egui::Align2::LEFT_BOTTOM,
-            "drag: rotate · right-drag: pan · wheel: zoom",
+            hint,
             egui::FontId::proportional(12.0),
             egui::Color32::from_gray(160),
         );

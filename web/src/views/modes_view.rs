@@ -435,14 +435,20 @@ impl ModesView {
             .inner
         } else {
             // Stacked, the tab scrolls: the table below the plot is always reachable.
-            let visible = ui.available_height();
+            // What shows of the tab (its rectangle can reach below the window).
+            let visible = (ui.clip_rect().bottom() - ui.cursor().top()).min(ui.available_height());
             egui::ScrollArea::vertical()
                 .id_salt("locus_stack")
                 .show(ui, |ui| {
-                    super::family_legend(ui, &entries, 2);
+                    let top = ui.cursor().top();
+                    let columns = if ui.available_width() > 600.0 { 3 } else { 2 };
+                    super::family_legend(ui, &entries, columns);
                     notes(ui);
+                    // The plot fills what the legend leaves of the visible height; the table
+                    // follows below it (scroll).
+                    let used = ui.cursor().top() - top;
                     let width = ui.available_width();
-                    let height = (0.75 * visible).max(220.0);
+                    let height = (visible - used - 8.0).max(160.0);
                     let response = self.locus_plot(
                         ui,
                         (width, height),
