@@ -684,3 +684,51 @@ fn a_pinned_run_is_drawn_beside_the_next_one() {
         "a new lesson starts afresh"
     );
 }
+
+/// A click on the stability plot sets the rotor speed there: the ground-resonance lesson opens on
+/// it (Ω = 21 rad/s); a click left of the middle of its 4–40 rad/s axis sets a lower Ω.
+#[test]
+fn a_click_on_the_stability_plot_sets_the_rotor_speed() {
+    let mut h = harness("lesson=ground-resonance");
+    h.run_steps(3);
+    assert_eq!(h.state().tab().title(), "Stability");
+    assert_eq!(h.state().omega(), 21.0);
+    let status: serde_json::Value =
+        serde_json::from_str(&rotorlab_web::status::status_json()).expect("status JSON");
+    let plot = status["widgets"]
+        .as_array()
+        .expect("widgets")
+        .iter()
+        .find(|w| w[0] == "plot")
+        .expect("the plot's rectangle")[1]
+        .as_array()
+        .expect("rect")
+        .iter()
+        .map(|v| v.as_f64().expect("number") as f32)
+        .collect::<Vec<_>>();
+    // A third of the way across the plot area, halfway down.
+    let at = egui::pos2(plot[0] + 0.35 * plot[2], plot[1] + 0.5 * plot[3]);
+    h.hover_at(at);
+    h.run_steps(1);
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos: at,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        h.run_steps(1);
+    }
+    h.run_steps(2);
+    let omega = h.state().omega();
+    assert!(
+        omega > 4.0 && omega < 21.0,
+        "the click set Ω = {omega} rad/s"
+    );
+    assert_eq!(omega, (omega * 10.0).round() / 10.0, "to 0.1 rad/s");
+    assert!(
+        h.state().url_fragment().contains("rotor.speed.omega_set="),
+        "{}",
+        h.state().url_fragment()
+    );
+}

@@ -381,7 +381,11 @@ impl RotorLabApp {
         ui.label(egui::RichText::new("Questions to ask").strong());
         for (i, (q, a)) in notes.questions.iter().enumerate() {
             ui.label(format!("{}. {q}", i + 1));
-            ui.label(egui::RichText::new(format!("Answer: {a}")).weak().italics());
+            ui.label(
+                egui::RichText::new(format!("Answer: {a}"))
+                    .italics()
+                    .color(egui::Color32::from_gray(185)),
+            );
         }
         ui.add_space(4.0);
         ui.horizontal_wrapped(|ui| {
