@@ -525,18 +525,28 @@ async function testGolden(base, figures) {
   }
 }
 
+// scripts/serve.py serving `dir` (under `prefix`) on a free port.
+function spawnServePy(dir, prefix = "/") {
+  return spawn("python3", [path.resolve(here, "../../scripts/serve.py"), "--port", "0", "--directory", dir, "--prefix", prefix], { stdio: ["ignore", "pipe", "pipe"] });
+}
+
+// The port a spawned serve.py listens on, once it says so.
+function listening(proc) {
+  return new Promise((resolve, reject) => {
+    let out = "";
+    proc.stdout.on("data", (d) => { out += d; const m = out.match(/serving on (\d+)/); if (m) resolve(Number(m[1])); });
+    proc.on("exit", (code) => reject(new Error(`serve.py exited with ${code}`)));
+    setTimeout(() => reject(new Error("serve.py did not start within 10 s")), 10_000);
+  });
+}
+
 // The README's server (scripts/serve.py, which scripts/serve.sh runs) sends the precompressed
 // wasm that scripts/build_web.sh writes, and the page starts from it.
 async function testCompressedServe(figures) {
   console.log("\n# scripts/serve.py: the precompressed wasm");
-  const proc = spawn("python3", [path.resolve(here, "../../scripts/serve.py"), "--port", "0", "--directory", root], { stdio: ["ignore", "pipe", "pipe"] });
+  const proc = spawnServePy(root);
   try {
-    const port = await new Promise((resolve, reject) => {
-      let out = "";
-      proc.stdout.on("data", (d) => { out += d; const m = out.match(/serving on (\d+)/); if (m) resolve(Number(m[1])); });
-      proc.on("exit", (code) => reject(new Error(`serve.py exited with ${code}`)));
-      setTimeout(() => reject(new Error("serve.py did not start within 10 s")), 10_000);
-    });
+    const port = await listening(proc);
     const { context } = await launch(BACKENDS[0].flags);
     try {
       const page = await context.newPage();
@@ -570,16 +580,11 @@ async function testDist(figures) {
     check(false, "dist/ exists (scripts/build_site.sh writes it)");
     return;
   }
-  const proc = spawn("python3", [path.resolve(here, "../../scripts/serve.py"), "--port", "0", "--directory", dist, "--prefix", "/rotorlab/"], { stdio: ["ignore", "pipe", "pipe"] });
+  const proc = spawnServePy(dist, "/rotorlab/");
   let alive = true;
   proc.on("exit", () => { alive = false; });
   try {
-    const port = await new Promise((resolve, reject) => {
-      let out = "";
-      proc.stdout.on("data", (d) => { out += d; const m = out.match(/serving on (\d+)/); if (m) resolve(Number(m[1])); });
-      proc.on("exit", (code) => reject(new Error(`serve.py exited with ${code}`)));
-      setTimeout(() => reject(new Error("serve.py did not start within 10 s")), 10_000);
-    });
+    const port = await listening(proc);
     const site = `http://127.0.0.1:${port}/rotorlab/`;
     const { context } = await launch(BACKENDS[0].flags);
     try {

@@ -2,7 +2,7 @@
 //! (blade coordinates) and in the fixed frame (multi-blade coordinates), with the k/rev lines.
 
 use super::analysis_task::{AnalysisKind, SlicedAnalysis};
-use egui_plot::{Line, MarkerShape, Plot, PlotPoint, Points, Text, VLine};
+use egui_plot::{Line, MarkerShape, Plot, PlotPoint, Points, Text};
 use rotorlab::analysis::LocusPoint;
 use rotorlab::scenario::Scenario;
 
@@ -133,11 +133,7 @@ impl CampbellView {
                         );
                     }
                     if let Some(w) = omega_now {
-                        plot_ui.vline(
-                            VLine::new(format!("Ω now ({w:.1} rad/s)"), w)
-                                .color(egui::Color32::from_rgb(240, 220, 120))
-                                .style(egui_plot::LineStyle::dashed_loose()),
-                        );
+                        super::omega_now_line(plot_ui, w);
                     }
                 });
             self.picked_speed = super::clicked_speed(&plot).map(super::round_speed);

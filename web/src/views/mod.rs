@@ -143,6 +143,15 @@ pub(crate) fn clicked_speed<R>(plot: &egui_plot::PlotResponse<R>) -> Option<f64>
     (omega.is_finite() && omega > 0.0).then_some(omega)
 }
 
+/// The dashed line at the rotor speed Ω now (rad/s) on a plot against Ω.
+pub(crate) fn omega_now_line(plot_ui: &mut egui_plot::PlotUi, omega: f64) {
+    plot_ui.vline(
+        egui_plot::VLine::new(format!("Ω now ({omega:.1} rad/s)"), omega)
+            .color(egui::Color32::from_rgb(240, 220, 120))
+            .style(egui_plot::LineStyle::dashed_loose()),
+    );
+}
+
 /// Rotor speed Ω rounded for a click to set it, rad/s (0.1 rad/s: finer than a click can aim).
 pub(crate) fn round_speed(omega: f64) -> f64 {
     (omega * 10.0).round() / 10.0

@@ -3,7 +3,7 @@
 //! e.g. with one lag damper out), with the unstable band shaded.
 
 use super::analysis_task::{AnalysisKind, SlicedAnalysis};
-use egui_plot::{HLine, Legend, Line, MarkerShape, Plot, Points, VLine};
+use egui_plot::{HLine, Legend, Line, MarkerShape, Plot, Points};
 use rotorlab::analysis::StabilityPoint;
 use rotorlab::scenario::Scenario;
 
@@ -281,11 +281,7 @@ impl StabilityView {
                     );
                 }
                 if let Some(w) = omega_now {
-                    plot_ui.vline(
-                        VLine::new(format!("Ω now ({w:.1} rad/s)"), w)
-                            .color(egui::Color32::from_rgb(240, 220, 120))
-                            .style(egui_plot::LineStyle::dashed_loose()),
-                    );
+                    super::omega_now_line(plot_ui, w);
                 }
             });
         self.picked_speed = super::clicked_speed(&plot).map(super::round_speed);
