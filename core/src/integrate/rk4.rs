@@ -45,6 +45,45 @@ impl Rk4 {
         x: &mut [f64],
         h: f64,
     ) -> Result<(), IntegrationError> {
+        self.check(sys, x, h)?;
+        sys.derivative(t, x, &mut self.k1)
+            .map_err(|e| IntegrationError::System {
+                time: t,
+                message: e.0,
+            })?;
+        self.finish(sys, t, x, h)
+    }
+
+    /// [`Rk4::step`] with its first stage k1 = f(t, x) given (`first`, `state_len` long): the
+    /// derivative an output sample of the same (t, x) has just computed, so a run that records
+    /// every step evaluates the model four times a step, not five. `sys` still checks the state
+    /// ([`System::admissible`]) as its derivative would. The result is bit for bit the one of
+    /// [`Rk4::step`] when `first` is f(t, x).
+    pub fn step_with_first_stage<S: System + ?Sized>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        x: &mut [f64],
+        h: f64,
+        first: &[f64],
+    ) -> Result<(), IntegrationError> {
+        self.check(sys, x, h)?;
+        check_len("first.len()", first.len(), self.k1.len())?;
+        sys.admissible(x).map_err(|e| IntegrationError::System {
+            time: t,
+            message: e.0,
+        })?;
+        self.k1.copy_from_slice(first);
+        self.finish(sys, t, x, h)
+    }
+
+    /// The lengths of `x` and of the system, and a finite positive `h`.
+    fn check<S: System + ?Sized>(
+        &self,
+        sys: &S,
+        x: &[f64],
+        h: f64,
+    ) -> Result<(), IntegrationError> {
         let n = self.k1.len();
         check_len("x.len()", x.len(), n)?;
         check_len("state_len", sys.state_len(), n)?;
@@ -55,10 +94,20 @@ impl Rk4 {
                 allowed: "(0, inf) s",
             });
         }
+        Ok(())
+    }
+
+    /// Stages 2–4 and the update, with k1 in place.
+    fn finish<S: System + ?Sized>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        x: &mut [f64],
+        h: f64,
+    ) -> Result<(), IntegrationError> {
+        let n = self.k1.len();
         let sys_err =
             |time: f64, e: super::SystemError| IntegrationError::System { time, message: e.0 };
-        sys.derivative(t, x, &mut self.k1)
-            .map_err(|e| sys_err(t, e))?;
         let th = t + 0.5 * h;
         for i in 0..n {
             self.tmp[i] = x[i] + 0.5 * h * self.k1[i];

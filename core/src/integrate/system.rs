@@ -16,6 +16,13 @@ pub trait System {
     /// Put x back on its manifold after a step (normalize quaternions). Default: no-op.
     fn project(&self, _x: &mut [f64]) {}
 
+    /// The checks [`System::derivative`] makes of a state before evaluating it (a physical
+    /// range, say), for a step whose first stage comes from an evaluation made elsewhere (see
+    /// [`super::Rk4::step_with_first_stage`]). Default: none.
+    fn admissible(&mut self, _x: &[f64]) -> Result<(), SystemError> {
+        Ok(())
+    }
+
     /// Dimension of the tangent space (state_len minus one per quaternion). Default `state_len`.
     fn tangent_len(&self) -> usize {
         self.state_len()

@@ -128,6 +128,20 @@ pub trait Model: Linearizable {
     fn channel_units(&self) -> &[&'static str];
     /// Every channel at (t, x) into `out` (one per channel).
     fn sample(&mut self, t: f64, x: &[f64], out: &mut [f64]) -> Result<(), SystemError>;
+    /// As [`Model::sample`], and dx/dt at (t, x) into `dxdt` when the sample evaluates the
+    /// model anyway (the next RK4 step then starts from it, see
+    /// [`crate::integrate::Rk4::step_with_first_stage`]); returns whether it wrote `dxdt`.
+    /// Default: the sample alone.
+    fn sample_with_derivative(
+        &mut self,
+        t: f64,
+        x: &[f64],
+        out: &mut [f64],
+        _dxdt: &mut [f64],
+    ) -> Result<bool, SystemError> {
+        self.sample(t, x, out)?;
+        Ok(false)
+    }
     /// What the model can do.
     fn capabilities(&self) -> Capabilities;
     /// Speed of the main rotor at x, rad/s (for display).
@@ -238,6 +252,9 @@ impl System for AnyModel {
     fn derivative(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<(), SystemError> {
         each!(self, m => System::derivative(&mut **m, t, x, dxdt))
     }
+    fn admissible(&mut self, x: &[f64]) -> Result<(), SystemError> {
+        each!(self, m => System::admissible(&mut **m, x))
+    }
     fn project(&self, x: &mut [f64]) {
         each!(self, m => System::project(&**m, x))
     }
@@ -317,6 +334,15 @@ impl Model for AnyModel {
     }
     fn sample(&mut self, t: f64, x: &[f64], out: &mut [f64]) -> Result<(), SystemError> {
         each!(self, m => Model::sample(&mut **m, t, x, out))
+    }
+    fn sample_with_derivative(
+        &mut self,
+        t: f64,
+        x: &[f64],
+        out: &mut [f64],
+        dxdt: &mut [f64],
+    ) -> Result<bool, SystemError> {
+        each!(self, m => Model::sample_with_derivative(&mut **m, t, x, out, dxdt))
     }
     fn capabilities(&self) -> Capabilities {
         each!(self, m => Model::capabilities(&**m))

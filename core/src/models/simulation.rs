@@ -51,6 +51,13 @@ pub struct Simulation {
     timeline: Vec<Scheduled>,
     /// Each timeline key with its value in the scenario, restored on reset.
     initial_live: Vec<(String, f64)>,
+    /// dx/dt at the current (t, x), as the last output sample evaluated it: the next RK4 step's
+    /// first stage (valid at step count `first_stage_at`; any change of state, model or inputs
+    /// forgets it).
+    first_stage: Vec<f64>,
+    first_stage_at: Option<u64>,
+    /// Steps that started from a sample's evaluation.
+    reused_first_stages: u64,
 }
 
 impl Simulation {
@@ -101,6 +108,9 @@ impl Simulation {
             poses: Vec::new(),
             timeline,
             initial_live,
+            first_stage: vec![0.0; n],
+            first_stage_at: None,
+            reused_first_stages: 0,
         })
     }
 
@@ -127,7 +137,20 @@ impl Simulation {
         if !self.timeline.is_empty() {
             self.apply_timeline(t)?;
         }
+        let first_stage = self.first_stage_at.take() == Some(self.steps);
         match &mut self.integrator {
+            // A sample of this very state evaluated f(t, x) already (and no timeline entry
+            // changed an input since): the step starts from it, bit for bit the same.
+            Integrator::Rk4(rk) if first_stage && self.timeline.is_empty() => {
+                rk.step_with_first_stage(
+                    &mut self.model,
+                    t,
+                    &mut self.x,
+                    self.dt,
+                    &self.first_stage,
+                )?;
+                self.reused_first_stages += 1;
+            }
             Integrator::Rk4(rk) => rk.step(&mut self.model, t, &mut self.x, self.dt)?,
             Integrator::Dopri(dp) => {
                 // The adaptive run may fail part-way: restore the state of the last whole step.
@@ -140,6 +163,12 @@ impl Simulation {
         }
         self.steps += 1;
         Ok(())
+    }
+
+    /// How many steps started from the model evaluation of an output sample of the same state
+    /// instead of evaluating it again (see [`Simulation::try_sample`]).
+    pub fn reused_first_stages(&self) -> u64 {
+        self.reused_first_stages
     }
 
     /// Simulated time, s.
@@ -178,6 +207,7 @@ impl Simulation {
         }
         self.x.copy_from_slice(x);
         self.steps = (t / self.dt).round() as u64;
+        self.first_stage_at = None;
         Ok(())
     }
 
@@ -203,7 +233,14 @@ impl Simulation {
     /// As [`Simulation::sample`], returning the error of a state that cannot be evaluated.
     pub fn try_sample(&mut self, out: &mut [f64]) -> Result<(), SystemError> {
         let t = self.time();
-        self.model.sample(t, &self.x, out)
+        self.first_stage_at = None;
+        if self
+            .model
+            .sample_with_derivative(t, &self.x, out, &mut self.first_stage)?
+        {
+            self.first_stage_at = Some(self.steps);
+        }
+        Ok(())
     }
 
     /// World poses and visual sizes of the helicopter's bodies, for rendering (empty for
@@ -228,6 +265,7 @@ impl Simulation {
 
     /// The model, mutably (e.g. to set inputs).
     pub fn model_mut(&mut self) -> &mut AnyModel {
+        self.first_stage_at = None;
         &mut self.model
     }
 
@@ -238,6 +276,7 @@ impl Simulation {
 
     /// The helicopter, mutably.
     pub fn helicopter_mut(&mut self) -> Option<&mut Helicopter> {
+        self.first_stage_at = None;
         self.model.helicopter_mut()
     }
 
@@ -248,6 +287,7 @@ impl Simulation {
 
     /// The twin-rotor system, mutably.
     pub fn twin_rotor_mut(&mut self) -> Option<&mut TwinRotor> {
+        self.first_stage_at = None;
         self.model.twin_rotor_mut()
     }
 
@@ -258,6 +298,7 @@ impl Simulation {
 
     /// The multirotor, mutably.
     pub fn quadrotor_mut(&mut self) -> Option<&mut Quadrotor> {
+        self.first_stage_at = None;
         self.model.quadrotor_mut()
     }
 
@@ -265,6 +306,7 @@ impl Simulation {
     pub fn reset(&mut self) {
         self.x.copy_from_slice(&self.x0);
         self.steps = 0;
+        self.first_stage_at = None;
         for (key, v) in &self.initial_live {
             // The keys were accepted at construction: setting them back cannot fail.
             let _ = self.model.set_live(key, *v);

@@ -126,9 +126,22 @@ impl Helicopter {
     /// Evaluates every channel at time `t` (s) and state `x` into `out` (one value per channel).
     pub fn sample(&mut self, t: f64, x: &[f64], out: &mut [f64]) -> Result<(), SystemError> {
         let mut scratch = std::mem::take(&mut self.scratch);
-        let r = self.evaluate_unguarded(t, x, &mut scratch, false);
+        let r = self.sample_into(t, x, out, &mut scratch);
         self.scratch = scratch;
-        r?;
+        r
+    }
+
+    /// As [`Helicopter::sample`], leaving dx/dt at (t, x) in `dxdt` (the evaluation the channels
+    /// read: it is the derivative, without the lag guard of
+    /// [`crate::integrate::System::derivative`]).
+    pub(crate) fn sample_into(
+        &mut self,
+        t: f64,
+        x: &[f64],
+        out: &mut [f64],
+        dxdt: &mut [f64],
+    ) -> Result<(), SystemError> {
+        self.evaluate_unguarded(t, x, dxdt, false)?;
         joint_reactions(&self.model, &mut self.data);
         let mut sink = Sink::Values(out, 0);
         self.write_channels(t, x, &mut sink);

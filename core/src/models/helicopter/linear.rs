@@ -219,6 +219,16 @@ impl Model for Helicopter {
     fn sample(&mut self, t: f64, x: &[f64], out: &mut [f64]) -> Result<(), SystemError> {
         Helicopter::sample(self, t, x, out)
     }
+    fn sample_with_derivative(
+        &mut self,
+        t: f64,
+        x: &[f64],
+        out: &mut [f64],
+        dxdt: &mut [f64],
+    ) -> Result<bool, SystemError> {
+        Helicopter::sample_into(self, t, x, out, dxdt)?;
+        Ok(true)
+    }
     fn capabilities(&self) -> Capabilities {
         Capabilities {
             rotor_speed_key: Some("rotor.speed.omega_set"),

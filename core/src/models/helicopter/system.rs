@@ -709,6 +709,10 @@ impl System for Helicopter {
         self.evaluate(t, x, dxdt, false)
     }
 
+    fn admissible(&mut self, x: &[f64]) -> Result<(), SystemError> {
+        self.check_hinge_range(&x[..self.model.nq()])
+    }
+
     fn project(&self, x: &mut [f64]) {
         let nq = self.model.nq();
         self.model.normalize_configuration(&mut x[..nq]);
