@@ -224,7 +224,13 @@ async function waitFor(page, what, predicate, timeoutMs = 120_000) {
 }
 
 async function clickWidget(page, name) {
-  const st = await status(page);
+  // A widget that a click just brought (a tab behind "More views…") shows from the next frame:
+  // at software rendering's few frames per second, wait for it.
+  let st = await status(page);
+  for (const t0 = Date.now(); !widget(st, name) && Date.now() - t0 < 5000;) {
+    await page.waitForTimeout(100);
+    st = await status(page);
+  }
   const r = widget(st, name);
   if (!r) throw new Error(`no widget ${name}`);
   await page.mouse.click(r[0] + r[2] / 2, r[1] + r[3] / 2);
