@@ -499,8 +499,8 @@ fn a_lesson_shows_its_own_tabs_and_more_on_request() {
 fn the_explanation_comes_after_the_try() {
     let mut h = harness("lesson=spinup");
     h.run_steps(2);
-    let explain = Lesson::from_id("spinup").unwrap().text()[2];
-    let words = prefix(&explain["Explain: ".len()..], 40);
+    let explain = Lesson::from_id("spinup").unwrap().step_body(2);
+    let words = prefix(&explain, 40);
     assert!(
         h.query_by_label_contains(&words).is_none(),
         "hidden at first"

@@ -234,15 +234,14 @@ impl RotorLabApp {
         }
         ui.add_space(4.0);
         // Predict and Try first; the explanation waits until the student has tried.
-        let [predict, try_it, explain] = self.session.lesson.text();
-        let body = |text: &'static str| text.split_once(": ").map_or(text, |(_, rest)| rest);
-        for (head, text) in [("Predict", predict), ("Try", try_it)] {
+        let lesson = self.session.lesson;
+        for (k, head) in ["Predict", "Try"].into_iter().enumerate() {
             ui.label(egui::RichText::new(head).strong());
-            ui.label(body(text));
+            ui.label(lesson.step_body(k));
         }
         if self.explain_shown {
             ui.label(egui::RichText::new("Explain").strong());
-            ui.label(body(explain));
+            ui.label(lesson.step_body(2));
         } else {
             let r = ui
                 .button("Explain: show the explanation")

@@ -218,6 +218,17 @@ impl Lesson {
     pub fn text(self) -> [&'static str; 3] {
         self.0.text
     }
+
+    /// Step `k` of the text (0 predict, 1 try, 2 explain) without its "Predict: " head and with
+    /// a capital first letter, as the page and the worksheet show it under their own heading.
+    pub fn step_body(self, k: usize) -> String {
+        let text = self.0.text[k.min(2)];
+        let body = text.split_once(": ").map_or(text, |(_, rest)| rest);
+        let mut chars = body.chars();
+        chars
+            .next()
+            .map_or_else(String::new, |c| c.to_uppercase().chain(chars).collect())
+    }
 }
 
 #[cfg(test)]
@@ -252,6 +263,27 @@ mod tests {
             if lesson.model() != ModelKind::Helicopter {
                 assert!(lesson.tabs().iter().all(|t| !t.needs_bladed_rotor()));
             }
+        }
+    }
+
+    #[test]
+    fn a_step_reads_without_its_head_and_with_a_capital() {
+        let l = Lesson::default();
+        for k in 0..3 {
+            let body = l.step_body(k);
+            assert!(
+                body.chars().next().is_some_and(char::is_uppercase),
+                "{body}"
+            );
+            assert!(
+                !body.starts_with("Predict") && !body.starts_with("Try:"),
+                "{body}"
+            );
+            assert!(
+                l.text()[k]
+                    .to_lowercase()
+                    .ends_with(&body[1..].to_lowercase())
+            );
         }
     }
 

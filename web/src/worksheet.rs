@@ -1,6 +1,7 @@
 //! A lesson's printable worksheet: one HTML page (A4 or Letter, print styles inline, no script,
-//! nothing to download) with the lesson's predict → try → explain steps and its questions, with
-//! room to write; the teacher's copy adds the goals and the expected answers on a second page.
+//! nothing to download) with the lesson's predict and try steps and its questions, with room to
+//! write; the teacher's copy adds, on a second page, the explanation, the goals and the expected
+//! answers (the student's sheet keeps the explanation back, as the page does until they tried).
 //! The page's "For teachers" panel saves it; a browser prints it (Ctrl-P).
 
 use crate::lesson::Lesson;
@@ -39,13 +40,15 @@ pub fn html(lesson: Lesson, copy: Copy, link: &str) -> String {
         escape(link)
     ));
     out.push_str("<ol class=\"steps\">\n");
-    for (head, text) in ["Predict", "Try", "Explain"].into_iter().zip(spec.text) {
-        let body = text.split_once(": ").map_or(text, |(_, rest)| rest);
-        out.push_str(&format!("<li><h2>{head}</h2><p>{}</p>", escape(body)));
-        if head == "Predict" {
-            out.push_str("<p class=\"write\">My prediction:</p><div class=\"lines\"></div>");
-        }
-        out.push_str("</li>\n");
+    for (k, (head, prompt)) in [("Predict", "My prediction:"), ("Try", "What I saw:")]
+        .into_iter()
+        .enumerate()
+    {
+        out.push_str(&format!(
+            "<li><h2>{head}</h2><p>{}</p><p class=\"write\">{prompt}</p>\
+             <div class=\"lines\"></div></li>\n",
+            escape(&lesson.step_body(k))
+        ));
     }
     out.push_str("</ol>\n<h2>Questions</h2>\n<ol class=\"questions\">\n");
     for (q, _) in spec.teacher.questions {
@@ -59,8 +62,9 @@ pub fn html(lesson: Lesson, copy: Copy, link: &str) -> String {
         out.push_str("<main class=\"sheet answers\">\n");
         out.push_str(&format!(
             "<header><h1>{title}: for the teacher</h1></header>\n<h2>Goals</h2>\n<p>{}</p>\n\
-             <h2>Expected answers</h2>\n<ol class=\"questions\">\n",
-            escape(spec.teacher.goals)
+             <h2>Explain</h2>\n<p>{}</p>\n<h2>Expected answers</h2>\n<ol class=\"questions\">\n",
+            escape(spec.teacher.goals),
+            escape(&lesson.step_body(2))
         ));
         for (q, a) in spec.teacher.questions {
             out.push_str(&format!(
@@ -143,6 +147,13 @@ mod tests {
             }
             assert!(!student.contains(&escape(notes.goals)) || notes.goals.is_empty());
             assert!(teacher.contains(&escape(notes.goals)));
+            // The explanation waits for the teacher's copy, as the page keeps it back.
+            let explain = escape(&lesson.step_body(2));
+            assert!(
+                !student.contains(&explain) && teacher.contains(&explain),
+                "{lesson:?}"
+            );
+            assert!(student.contains(&escape(&lesson.step_body(0))));
             // Balanced: every element opened is closed (the sheet prints as laid out).
             for tag in ["main", "ol", "li", "p", "h1", "h2", "header"] {
                 let open = teacher.matches(&format!("<{tag}>")).count()
