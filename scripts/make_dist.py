@@ -69,42 +69,44 @@ def compress(path):
         subprocess.run(["brotli", "-q", "11", "-k", "-f", path], check=True)
 
 
-def service_worker(cache, files):
-    return f"""// RotorLab's service worker (written by scripts/make_dist.py): keeps this build's files in
-// the cache "{cache}" so that the page opens offline after the first visit. The page itself
-// (index.html) is fetched from the network first, so a new build is seen when online; the
-// content-hashed files never change, so they come from the cache first.
-const CACHE = {json.dumps(cache)};
-const FILES = {json.dumps(files, indent=2)};
+SERVICE_WORKER = """// RotorLab's service worker (written by scripts/make_dist.py): keeps this build's files in
+// the cache CACHE so that the page opens offline after the first visit. The page itself
+// (index.html) is fetched from the network first, so a new build is seen when online, and from
+// this build's copy offline; the content-hashed files never change, so they come from the cache
+// first. A new build has a new sw.js (its cache name hashes every file, index.html too), which
+// the browser installs, and whose activation drops the old cache.
+const CACHE = %(cache)s;
+const FILES = %(files)s;
 
-self.addEventListener("install", (event) => {{
-  event.waitUntil(caches.open(CACHE).then((c) => c.addAll(FILES)).then(() => self.skipWaiting()));
-}});
+self.addEventListener("install", (event) => {
+  // Past the HTTP cache: a host may let browsers keep index.html for minutes, and the copy kept
+  // here must be this build's.
+  const fresh = FILES.map((u) => new Request(u, { cache: "reload" }));
+  event.waitUntil(caches.open(CACHE).then((c) => c.addAll(fresh)).then(() => self.skipWaiting()));
+});
 
-self.addEventListener("activate", (event) => {{
+self.addEventListener("activate", (event) => {
   event.waitUntil(
     caches.keys()
       .then((keys) => Promise.all(keys.filter((k) => k.startsWith("rotorlab-") && k !== CACHE).map((k) => caches.delete(k))))
       .then(() => self.clients.claim()));
-}});
+});
 
-self.addEventListener("fetch", (event) => {{
+self.addEventListener("fetch", (event) => {
   const request = event.request;
   if (request.method !== "GET") return;
-  if (request.mode === "navigate") {{
+  if (request.mode === "navigate") {
     // The page: the network's newest, else this build's copy (offline).
-    event.respondWith(
-      fetch(request)
-        .then((response) => {{
-          if (response.ok) caches.open(CACHE).then((c) => c.put("./", response.clone()));
-          return response;
-        }})
-        .catch(() => caches.match("./", {{ ignoreSearch: true }})));
+    event.respondWith(fetch(request).catch(() => caches.match("./", { cacheName: CACHE })));
     return;
-  }}
-  event.respondWith(caches.match(request).then((hit) => hit || fetch(request)));
-}});
+  }
+  event.respondWith(caches.match(request, { cacheName: CACHE }).then((hit) => hit || fetch(request)));
+});
 """
+
+
+def service_worker(cache, files):
+    return SERVICE_WORKER % {"cache": json.dumps(cache), "files": json.dumps(files, indent=2)}
 
 
 def main():
@@ -145,7 +147,12 @@ def main():
     write(dst, ".nojekyll", b"")
 
     files = ["./"] + [names[n] for n in (STYLE, MAIN, GLUE, WASM)]
-    build = hashlib.sha256("\n".join(files).encode()).hexdigest()[:HASH_CHARS]
+    # The build's name: its file names (which hash their contents), its index.html and the
+    # worker's own text, so that any change gives a new worker and a new cache.
+    digest = hashlib.sha256("\n".join(files).encode())
+    digest.update(index.encode())
+    digest.update(SERVICE_WORKER.encode())
+    build = digest.hexdigest()[:HASH_CHARS]
     write(dst, "sw.js", service_worker(f"rotorlab-{build}", files).encode())
     total = sum(os.path.getsize(os.path.join(d, f)) for d, _, fs in os.walk(dst) for f in fs)
     print(f"make_dist: {dst}/ written (build {build}, {total} bytes with the compressed copies)")

@@ -31,18 +31,28 @@ class Handler(http.server.SimpleHTTPRequestHandler):
                 out.add(name.lower())
         return out
 
+    def redirect(self, location):
+        self.send_response(301)
+        self.send_header("Location", location)
+        self.end_headers()
+
     def send_head(self):
-        if not self.path.startswith(self.prefix):
-            if self.path + "/" == self.prefix:
+        route, mark, query = self.path.partition("?")
+        if not route.startswith(self.prefix):
+            if route + "/" == self.prefix:
                 # The project page's address without its slash: where a static host sends it.
-                self.send_response(301)
-                self.send_header("Location", self.prefix)
-                self.end_headers()
+                self.redirect(self.prefix + mark + query)
                 return None
             self.send_error(404, "outside the served prefix")
             return None
-        self.path = "/" + self.path[len(self.prefix):]
-        path = self.translate_path(self.path)
+        inner = "/" + route[len(self.prefix):]
+        path = self.translate_path(inner)
+        if os.path.isdir(path) and not inner.endswith("/"):
+            # A folder without its slash, sent to it under the prefix (the standard redirect
+            # would drop the prefix).
+            self.redirect(route + "/" + mark + query)
+            return None
+        self.path = inner + mark + query
         if os.path.isfile(path):
             accepted = self.accepted()
             for encoding, suffix in (("br", ".br"), ("gzip", ".gz")):

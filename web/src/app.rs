@@ -542,6 +542,7 @@ impl RotorLabApp {
         let ctx = ViewContext {
             scenario: self.session.scenario(),
             revision: self.session.revision(),
+            speed_sweep_revision: self.session.speed_sweep_revision(),
             runner: self.session.runner().ok(),
             clock_ms: self.clock_ms.as_ref(),
             budget_ms: ANALYSIS_BUDGET_MS,
@@ -730,7 +731,10 @@ impl RotorLabApp {
             unstable_from: band.first().copied(),
             unstable_to: band.last().copied(),
             stability_done: self.views.stability.is_done()
-                && self.views.stability.is_current(self.session.revision()),
+                && self
+                    .views
+                    .stability
+                    .is_current(self.session.speed_sweep_revision()),
             stability_missing: self.views.stability.missing(),
             stability_verdict: self.views.stability.verdict().text(),
             locus_progress: [done, total],

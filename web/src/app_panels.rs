@@ -793,6 +793,7 @@ impl RotorLabApp {
         let ctx = crate::views::ViewContext {
             scenario: self.session.scenario(),
             revision: self.session.revision(),
+            speed_sweep_revision: self.session.speed_sweep_revision(),
             runner: self.session.runner().ok(),
             clock_ms: self.clock_ms.as_ref(),
             budget_ms: crate::app::ANALYSIS_BUDGET_MS,

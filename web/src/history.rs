@@ -102,8 +102,8 @@ impl History {
                     hi = [r[x], r[y]];
                 }
             }
-            if lo[1] > hi[1] {
-                // Every value NaN: nothing to draw in this bucket.
+            if !(lo[1].is_finite() && hi[1].is_finite()) {
+                // Every value NaN or infinite: nothing to draw in this bucket.
                 continue;
             }
             if lo[0] <= hi[0] {
@@ -157,6 +157,19 @@ mod tests {
             let (lo, hi) = (pair[0][1].min(pair[1][1]), pair[0][1].max(pair[1][1]));
             assert!(hi >= crest - 1e-12 && lo <= -crest + 1e-12, "{pair:?}");
         }
+        // A bucket of infinite values draws nothing (no placeholder point at x = 0).
+        let mut inf = History::new(2, 100);
+        for i in 0..100 {
+            inf.push(&[
+                1.0 + i as f64,
+                if i < 50 { f64::INFINITY } else { i as f64 },
+            ]);
+        }
+        let pts = inf.series_at_most(0, 1, 0.0, 10);
+        assert!(
+            pts.iter().all(|p| p[0] >= 51.0 && p[1].is_finite()),
+            "{pts:?}"
+        );
         // Short series come back whole; the window start holds.
         assert_eq!(h.series_at_most(0, 1, 9.9, 100), h.series(0, 1, 9.9));
         assert!(h.series_at_most(0, 1, 5.0, 100)[0][0] >= 5.0);

@@ -17,8 +17,15 @@ pub struct Session {
     scenario: Scenario,
     overrides: Vec<(String, String)>,
     revision: u64,
+    /// Bumped on every change but one of the main rotor's speed set-point: the sweeps over rotor
+    /// speed (fan diagram, stability) set it at each of their points themselves, so a new set
+    /// speed leaves their results as they are.
+    speed_sweep_revision: u64,
     runner: Result<SimRunner, String>,
 }
+
+/// The main rotor's speed set-point: what a sweep over rotor speed sets at each point.
+const SPEED_SET_KEY: &str = "rotor.speed.omega_set";
 
 impl Session {
     /// Opens `lesson` on `preset` with the given changes. Changes that are refused are
@@ -55,6 +62,7 @@ impl Session {
             base,
             overrides: Vec::new(),
             revision: 0,
+            speed_sweep_revision: 0,
         };
         for (k, v) in overrides {
             if let Err(e) = session.set(k, v) {
@@ -102,6 +110,9 @@ impl Session {
             self.overrides.push((key.to_owned(), value.to_owned()));
         }
         self.revision += 1;
+        if key != SPEED_SET_KEY {
+            self.speed_sweep_revision += 1;
+        }
         Ok(())
     }
 
@@ -112,6 +123,7 @@ impl Session {
         self.runner = SimRunner::new(&self.scenario);
         self.start_spectrogram();
         self.revision += 1;
+        self.speed_sweep_revision += 1;
     }
 
     /// The current scenario.
@@ -129,6 +141,12 @@ impl Session {
         self.revision
     }
 
+    /// As [`Session::revision`], except that a new main-rotor speed set-point does not bump it
+    /// (the revision the sweeps over rotor speed restart on).
+    pub fn speed_sweep_revision(&self) -> u64 {
+        self.speed_sweep_revision
+    }
+
     /// The run, or why the scenario could not be built.
     pub fn runner(&self) -> Result<&SimRunner, &str> {
         self.runner.as_ref().map_err(String::as_str)
@@ -137,5 +155,27 @@ impl Session {
     /// The run, mutably.
     pub fn runner_mut(&mut self) -> Option<&mut SimRunner> {
         self.runner.as_mut().ok()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A new set speed bumps the revision (the run and the locus follow it) but not the one the
+    /// sweeps over rotor speed restart on (they set the speed at each point themselves); any
+    /// other change bumps both.
+    #[test]
+    fn a_new_set_speed_keeps_the_speed_sweeps() {
+        let lesson = Lesson::from_id("ground-resonance").expect("lesson");
+        let (mut s, problems) = Session::open(lesson, lesson.preset(), &[]);
+        assert!(problems.is_empty(), "{problems:?}");
+        let (r0, w0) = (s.revision(), s.speed_sweep_revision());
+        s.set(SPEED_SET_KEY, "25").expect("in range");
+        assert_eq!((s.revision(), s.speed_sweep_revision()), (r0 + 1, w0));
+        s.set("rotor.lag.damping", "800").expect("in range");
+        assert_eq!((s.revision(), s.speed_sweep_revision()), (r0 + 2, w0 + 1));
+        s.reset_to_preset();
+        assert_eq!(s.speed_sweep_revision(), w0 + 2);
     }
 }

@@ -36,7 +36,7 @@ pub fn html(lesson: Lesson, copy: Copy, link: &str) -> String {
     out.push_str(&format!(
         "<header><h1>{title}</h1><p class=\"meta\">RotorLab worksheet · Name: \
          <span class=\"blank\"></span> Date: <span class=\"blank short\"></span></p>\n\
-         <p class=\"meta\">Open the lesson at <code>{}</code></p></header>\n",
+         <p class=\"meta\">Open RotorLab and add <code>{}</code> to its address</p></header>\n",
         escape(link)
     ));
     out.push_str("<ol class=\"steps\">\n");

@@ -286,7 +286,7 @@ impl StabilityView {
             });
         self.picked_speed = super::clicked_speed(&plot).map(super::round_speed);
         plot.response.on_hover_text(
-            "Click to set the rotor speed Ω there (the run starts again from t = 0)",
+            "Click to set the rotor speed Ω there (the run goes on at the new speed)",
         );
         if let Some(p) = points.last() {
             ui.label(format!(

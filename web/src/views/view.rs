@@ -14,6 +14,9 @@ pub struct ViewContext<'a> {
     pub scenario: &'a Scenario,
     /// Bumped on every change of the scenario (analyses restart when it changes).
     pub revision: u64,
+    /// As `revision`, but not bumped by a new main-rotor speed set-point: the sweeps over rotor
+    /// speed restart on this one (they set the speed at each point themselves).
+    pub speed_sweep_revision: u64,
     /// The running simulation, if the scenario builds.
     pub runner: Option<&'a SimRunner>,
     /// Milliseconds since some origin (mocked in tests).
@@ -79,7 +82,7 @@ impl View for CampbellView {
         CampbellView::update(
             self,
             ctx.scenario,
-            ctx.revision,
+            ctx.speed_sweep_revision,
             ctx.budget_ms,
             ctx.clock_ms,
         );
@@ -95,7 +98,7 @@ impl View for StabilityView {
         StabilityView::update(
             self,
             ctx.scenario,
-            ctx.revision,
+            ctx.speed_sweep_revision,
             ctx.budget_ms,
             ctx.clock_ms,
         );
