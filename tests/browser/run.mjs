@@ -61,8 +61,11 @@ async function savedPng(page, name, file) {
   ]);
   await download.saveAs(file);
   // The app says "Saved …" in the notice banner, which moves the layout down: let it settle
-  // before the next widget is looked up.
-  await page.waitForTimeout(500);
+  // (a few frames, however slowly they come) before the next widget is looked up.
+  const saved = (await status(page)).frames;
+  for (const t0 = Date.now(); (await status(page)).frames < saved + 3 && Date.now() - t0 < 10_000;) {
+    await page.waitForTimeout(100);
+  }
   const bytes = fs.readFileSync(file);
   const img = PNG.sync.read(bytes);
   return {
