@@ -60,13 +60,22 @@ def write(dst, name, data):
     return path
 
 
-def compress(path):
-    with open(path, "rb") as f:
-        data = f.read()
-    with open(path + ".gz", "wb") as f:
-        f.write(gzip.compress(data, compresslevel=9, mtime=0))
-    if shutil.which("brotli"):
-        subprocess.run(["brotli", "-q", "11", "-k", "-f", path], check=True)
+def compress(path, source=None):
+    """Writes PATH.gz and (with the brotli tool) PATH.br. `source`: a file of www/ with the same
+    bytes, whose copies scripts/build_web.sh wrote already: they are reused where they are up to
+    date (brotli at quality 11 takes most of a minute on the 9 MB wasm)."""
+    for suffix in (".gz", ".br"):
+        packed = source + suffix if source else None
+        # Whole seconds: the compressors copy the file's time at that resolution.
+        if packed and os.path.isfile(packed) and int(os.path.getmtime(packed)) >= int(os.path.getmtime(source)):
+            shutil.copyfile(packed, path + suffix)
+        elif suffix == ".gz":
+            with open(path, "rb") as f:
+                data = f.read()
+            with open(path + ".gz", "wb") as f:
+                f.write(gzip.compress(data, compresslevel=9, mtime=0))
+        elif shutil.which("brotli"):
+            subprocess.run(["brotli", "-q", "11", "-k", "-f", path], check=True)
 
 
 SERVICE_WORKER = """// RotorLab's service worker (written by scripts/make_dist.py): keeps this build's files in
@@ -141,7 +150,8 @@ def main():
     for name, data in ((WASM, wasm), (GLUE, glue), (MAIN, main_js), (STYLE, style)):
         path = write(dst, names[name], data)
         if path.endswith(COMPRESSED_SUFFIXES):
-            compress(path)
+            # The wasm is copied unchanged: its compressed copies are www/'s.
+            compress(path, os.path.join(src, name) if data is wasm else None)
     write(dst, INDEX, index.encode())
     # GitHub Pages: serve the files as they are (no Jekyll processing).
     write(dst, ".nojekyll", b"")

@@ -12,7 +12,7 @@ import path from "node:path";
 import { spawn } from "node:child_process";
 import { fileURLToPath } from "node:url";
 import { PNG } from "pngjs";
-import { BASE_FLAGS, serve, launch, recordConsole, isError, waitReady, status, median, startRun } from "./harness.mjs";
+import { BASE_FLAGS, serve, launch, recordConsole, isError, waitReady, status, median, startRun, widgetRect } from "./harness.mjs";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const root = path.resolve(here, "../../www");
@@ -50,7 +50,7 @@ function analyseRegion(pngBuffer, [x, y, w, h]) {
   return { total, distinct: counts.size, dominantFraction: dominant / total, bladeLike };
 }
 
-const widget = (st, name) => (st.widgets.find(([n]) => n === name) || [null, null])[1];
+const widget = widgetRect;
 function percentile(xs, p) { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.floor(p * s.length))]; }
 
 // Clicks the widget `name`, saves the download it starts as `file` and describes the PNG.

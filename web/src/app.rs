@@ -341,11 +341,9 @@ impl RotorLabApp {
     /// others that suit the model; the open tab always.
     pub(crate) fn shown_tabs(&self) -> Vec<Tab> {
         let bladed = self.session.scenario().helicopter().is_some();
-        let own = self.session.lesson.tabs();
-        let mut tabs: Vec<Tab> = own.to_vec();
-        for tab in Tab::ALL {
-            let suits = bladed || !tab.needs_bladed_rotor();
-            if !tabs.contains(&tab) && suits && (self.all_tabs || tab == self.tab) {
+        let mut tabs: Vec<Tab> = self.session.lesson.tabs().to_vec();
+        for tab in Tab::offered(bladed) {
+            if !tabs.contains(&tab) && (self.all_tabs || tab == self.tab) {
                 tabs.push(tab);
             }
         }

@@ -723,11 +723,7 @@ impl RotorLabApp {
         ui.allocate_ui(egui::vec2(width, height), |ui| self.view_3d(ui));
         let bladed = self.session.scenario().helicopter().is_some();
         let shown = self.shown_tabs();
-        let others = Tab::ALL
-            .iter()
-            .filter(|t| bladed || !t.needs_bladed_rotor())
-            .count()
-            > self.session.lesson.tabs().len();
+        let others = Tab::offered(bladed).count() > self.session.lesson.tabs().len();
         let mut tabs_and_save = |ui: &mut egui::Ui| -> bool {
             // The lesson's own views; the others one click away ("one idea per screen").
             for &tab in &shown {
@@ -957,8 +953,10 @@ impl RotorLabApp {
                 .on_hover_text("Exaggerates the fuselage (or stand) motion in the 3D view");
             self.note_widget("exaggeration", r.rect);
         });
-        // Top right; on a narrow view (a phone) bottom right, clear of the motion slider.
-        let corner = if rect.width() < 480.0 {
+        // A narrow view: a phone's.
+        let small = rect.width() < 480.0;
+        // Top right; on a phone bottom right, clear of the motion slider.
+        let corner = if small {
             rect.right_bottom() + egui::vec2(-158.0, -30.0)
         } else {
             rect.right_top() + egui::vec2(-158.0, 8.0)
@@ -974,7 +972,7 @@ impl RotorLabApp {
             self.plot_export
                 .request_next_frame(ExportTarget::View, name, rect, source);
         }
-        let hint = if rect.width() < 480.0 {
+        let hint = if small {
             "drag: rotate · pinch: zoom"
         } else {
             "drag: rotate · right-drag: pan · wheel: zoom"

@@ -45,6 +45,14 @@ impl Tab {
         matches!(self, Tab::Spectrogram | Tab::Campbell | Tab::Stability)
     }
 
+    /// The tabs a model offers, in display order: all with a bladed rotor (`bladed`), else those
+    /// that need none.
+    pub fn offered(bladed: bool) -> impl Iterator<Item = Tab> {
+        Tab::ALL
+            .into_iter()
+            .filter(move |t| bladed || !t.needs_bladed_rotor())
+    }
+
     /// A short name for file names and links.
     pub fn slug(self) -> &'static str {
         match self {

@@ -46,11 +46,7 @@ impl Rk4 {
         h: f64,
     ) -> Result<(), IntegrationError> {
         self.check(sys, x, h)?;
-        sys.derivative(t, x, &mut self.k1)
-            .map_err(|e| IntegrationError::System {
-                time: t,
-                message: e.0,
-            })?;
+        sys.derivative(t, x, &mut self.k1).map_err(at(t))?;
         self.finish(sys, t, x, h)
     }
 
@@ -69,10 +65,7 @@ impl Rk4 {
     ) -> Result<(), IntegrationError> {
         self.check(sys, x, h)?;
         check_len("first.len()", first.len(), self.k1.len())?;
-        sys.admissible(x).map_err(|e| IntegrationError::System {
-            time: t,
-            message: e.0,
-        })?;
+        sys.admissible(x).map_err(at(t))?;
         self.k1.copy_from_slice(first);
         self.finish(sys, t, x, h)
     }
@@ -106,24 +99,22 @@ impl Rk4 {
         h: f64,
     ) -> Result<(), IntegrationError> {
         let n = self.k1.len();
-        let sys_err =
-            |time: f64, e: super::SystemError| IntegrationError::System { time, message: e.0 };
         let th = t + 0.5 * h;
         for i in 0..n {
             self.tmp[i] = x[i] + 0.5 * h * self.k1[i];
         }
         sys.derivative(th, &self.tmp, &mut self.k2)
-            .map_err(|e| sys_err(th, e))?;
+            .map_err(at(th))?;
         for i in 0..n {
             self.tmp[i] = x[i] + 0.5 * h * self.k2[i];
         }
         sys.derivative(th, &self.tmp, &mut self.k3)
-            .map_err(|e| sys_err(th, e))?;
+            .map_err(at(th))?;
         for i in 0..n {
             self.tmp[i] = x[i] + h * self.k3[i];
         }
         sys.derivative(t + h, &self.tmp, &mut self.k4)
-            .map_err(|e| sys_err(t + h, e))?;
+            .map_err(at(t + h))?;
         let h6 = h / 6.0;
         for i in 0..n {
             self.tmp[i] = x[i] + h6 * (self.k1[i] + 2.0 * (self.k2[i] + self.k3[i]) + self.k4[i]);
@@ -138,4 +129,9 @@ impl Rk4 {
         x.copy_from_slice(&self.tmp);
         Ok(())
     }
+}
+
+/// The integration error of a system error met at time `time` (s).
+fn at(time: f64) -> impl FnOnce(super::SystemError) -> IntegrationError {
+    move |e| IntegrationError::System { time, message: e.0 }
 }

@@ -136,7 +136,7 @@ impl CampbellView {
                         super::omega_now_line(plot_ui, w);
                     }
                 });
-            self.picked_speed = super::clicked_speed(&plot).map(super::round_speed);
+            self.picked_speed = super::clicked_speed(&plot);
             plot.response
                 .on_hover_text("Click to set the rotor speed Ω there");
             ui.vertical(|ui| {

@@ -132,15 +132,15 @@ pub(crate) fn family_color(family: &str) -> egui::Color32 {
     }
 }
 
-/// The rotor speed (plot x, rad/s) where a plot against Ω was clicked, if it was: the fan and
-/// stability plots set the scenario's Ω there.
+/// The rotor speed (plot x, rad/s) where a plot against Ω was clicked, if it was, to 0.1 rad/s
+/// (finer than a click can aim): the fan and stability plots set the scenario's Ω there.
 pub(crate) fn clicked_speed<R>(plot: &egui_plot::PlotResponse<R>) -> Option<f64> {
     if !plot.response.clicked() {
         return None;
     }
     let at = plot.response.interact_pointer_pos()?;
     let omega = plot.transform.value_from_position(at).x;
-    (omega.is_finite() && omega > 0.0).then_some(omega)
+    (omega.is_finite() && omega > 0.0).then_some((omega * 10.0).round() / 10.0)
 }
 
 /// The dashed line at the rotor speed Ω now (rad/s) on a plot against Ω.
@@ -150,11 +150,6 @@ pub(crate) fn omega_now_line(plot_ui: &mut egui_plot::PlotUi, omega: f64) {
             .color(egui::Color32::from_rgb(240, 220, 120))
             .style(egui_plot::LineStyle::dashed_loose()),
     );
-}
-
-/// Rotor speed Ω rounded for a click to set it, rad/s (0.1 rad/s: finer than a click can aim).
-pub(crate) fn round_speed(omega: f64) -> f64 {
-    (omega * 10.0).round() / 10.0
 }
 
 /// Width of the legend column beside the locus and fan plots, points.

@@ -50,9 +50,23 @@ pub const LOCUS_PARAMS: &[(&str, &str, &str, f64, f64)] = &[
     ),
 ];
 
-/// The roots of one mode family on the plot: its name, colour and (locus point index, plot
-/// coordinates) of each root.
-type Family = (String, egui::Color32, Vec<(usize, [f64; 2])>);
+/// The roots of one mode family on the plot: its name, colour and each root's [`Root`].
+type Family = (String, egui::Color32, Vec<Root>);
+
+/// A root shown on the locus: its locus point and branch, and its plot coordinates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Root {
+    at: Selection,
+    xy: [f64; 2],
+}
+
+/// What one frame's locus plot draws: the roots shown by family (sorted by name), the locus
+/// point at the parameter's value now (if the sweep reaches it) and the axis unit suffix.
+struct LocusFrame<'a> {
+    families: &'a [Family],
+    now: Option<(usize, f64)>,
+    unit_axis: &'static str,
+}
 
 /// From this width (points) the plot stands beside the legend and the mode table.
 const WIDE_LAYOUT: f32 = 820.0;
@@ -211,50 +225,45 @@ impl ModesView {
         }
     }
 
-    /// The roots shown, by family (sorted by name): colour and (point index, plot coordinates).
+    /// The roots shown (the upper half plane, through the filter), by family, sorted by name.
     fn families(&self, points: &[LocusPoint]) -> Vec<Family> {
-        let mut series: std::collections::BTreeMap<&str, Vec<(usize, [f64; 2])>> =
-            Default::default();
-        for (i, p) in points.iter().enumerate() {
-            for m in p.modes.iter().filter(|m| m.im >= 0.0) {
-                if self.rotor_only && !self.is_shown(m) {
+        let mut series: std::collections::BTreeMap<&str, Vec<Root>> = Default::default();
+        for (point, p) in points.iter().enumerate() {
+            for (branch, m) in p.modes.iter().enumerate() {
+                if m.im < 0.0 || (self.rotor_only && !self.is_shown(m)) {
                     continue;
                 }
                 // By family: a root keeps one series when its partner's share crosses 5 %.
-                series
-                    .entry(&m.family)
-                    .or_default()
-                    .push((i, self.coords(p, m)));
+                series.entry(&m.family).or_default().push(Root {
+                    at: Selection { point, branch },
+                    xy: self.coords(p, m),
+                });
             }
         }
         series
             .into_iter()
-            .map(|(name, pts)| (name.to_owned(), super::family_color(name), pts))
+            .map(|(name, roots)| (name.to_owned(), super::family_color(name), roots))
             .collect()
     }
 
-    /// The root-locus plot of `size` (width, height, points): the families' roots with their
-    /// arrows, the rings of the current value, the selected root; `hovered` gets the root under
-    /// the pointer.
-    #[allow(clippy::too_many_arguments)]
+    /// The root-locus plot of `width` × `height` points: the families' roots with their
+    /// arrows, the rings of the current value, the selected root; with the root under the
+    /// pointer, if any.
     fn locus_plot(
         &self,
         ui: &mut egui::Ui,
         (width, height): (f32, f32),
-        points: &[LocusPoint],
-        families: &[Family],
-        now: Option<(usize, f64)>,
-        unit_axis: &str,
-        hovered: &mut Option<(f64, Selection)>,
-    ) -> egui::Response {
-        Plot::new("root_locus")
+        frame: &LocusFrame,
+    ) -> (egui::Response, Option<Selection>) {
+        let mut hovered: Option<(f32, Selection)> = None;
+        let response = Plot::new("root_locus")
             .width(width)
             .height(height)
-            .x_axis_label(format!("real part{unit_axis}"))
-            .y_axis_label(format!("imaginary part{unit_axis}"))
+            .x_axis_label(format!("real part{}", frame.unit_axis))
+            .y_axis_label(format!("imaginary part{}", frame.unit_axis))
             .show(ui, |plot_ui| {
-                for (name, color, pts) in families {
-                    let xy: Vec<[f64; 2]> = pts.iter().map(|(_, c)| *c).collect();
+                for (name, color, roots) in frame.families {
+                    let xy: Vec<[f64; 2]> = roots.iter().map(|r| r.xy).collect();
                     plot_ui.points(
                         Points::new(name.as_str(), xy)
                             .color(*color)
@@ -263,7 +272,7 @@ impl ModesView {
                     );
                     // Which way the root moves as the parameter grows: an arrow along the
                     // branch near its middle.
-                    if let Some((a, b)) = middle_step(pts) {
+                    if let Some((a, b)) = middle_step(roots) {
                         plot_ui.arrows(
                             Arrows::new(format!("{name} →"), vec![a], vec![b])
                                 .color(*color)
@@ -272,13 +281,10 @@ impl ModesView {
                         );
                     }
                 }
-                if let Some((i, _)) = now {
-                    let rings: Vec<[f64; 2]> = families
-                        .iter()
-                        .flat_map(|(_, _, pts)| {
-                            pts.iter().filter(|(k, _)| *k == i).map(|(_, c)| *c)
-                        })
-                        .collect();
+                let all = || frame.families.iter().flat_map(|(_, _, roots)| roots);
+                if let Some((i, _)) = frame.now {
+                    let rings: Vec<[f64; 2]> =
+                        all().filter(|r| r.at.point == i).map(|r| r.xy).collect();
                     plot_ui.points(
                         Points::new("now", rings)
                             .color(egui::Color32::WHITE)
@@ -298,28 +304,17 @@ impl ModesView {
                 if let Some(pointer) = plot_ui.pointer_coordinate() {
                     let t = plot_ui.transform();
                     let screen = t.position_from_point(&pointer);
-                    for (pi, p) in points.iter().enumerate() {
-                        for (bi, m) in p.modes.iter().enumerate() {
-                            if m.im < 0.0 || (self.rotor_only && !self.is_shown(m)) {
-                                continue;
-                            }
-                            let c = self.coords(p, m);
-                            let s = t.position_from_point(&egui_plot::PlotPoint::new(c[0], c[1]));
-                            let d = s.distance(screen) as f64;
-                            if d < 12.0 && hovered.is_none_or(|(best, _)| d < best) {
-                                *hovered = Some((
-                                    d,
-                                    Selection {
-                                        point: pi,
-                                        branch: bi,
-                                    },
-                                ));
-                            }
+                    for r in all() {
+                        let s = t.position_from_point(&egui_plot::PlotPoint::new(r.xy[0], r.xy[1]));
+                        let d = s.distance(screen);
+                        if d < 12.0 && hovered.is_none_or(|(best, _)| d < best) {
+                            hovered = Some((d, r.at));
                         }
                     }
                 }
             })
-            .response
+            .response;
+        (response, hovered.map(|(_, at)| at))
     }
 
     /// Draws the view; `current` is the swept parameter's value in the scenario now (its roots
@@ -392,10 +387,14 @@ impl ModesView {
                 .filter(|(_, p)| (p.param - v).abs() <= step.max(1e-12))
                 .map(|(i, _)| (i, v))
         });
-        let mut hovered: Option<(f64, Selection)> = None;
-        let mut entries: Vec<(String, egui::Color32)> =
+        // (Sorted by name, as the families are.)
+        let entries: Vec<(String, egui::Color32)> =
             families.iter().map(|(n, c, _)| (n.clone(), *c)).collect();
-        entries.sort_by(|a, b| a.0.cmp(&b.0));
+        let frame = LocusFrame {
+            families: &families,
+            now,
+            unit_axis,
+        };
         let notes = |ui: &mut egui::Ui| {
             ui.small(format!("arrows: increasing {label}"));
             if let Some((i, v)) = now {
@@ -410,19 +409,11 @@ impl ModesView {
         // phone): legend, plot and table stacked. The legend never covers a root, the table
         // scrolls.
         let wide = ui.available_width() >= WIDE_LAYOUT;
-        let response = if wide {
+        let plotted = if wide {
             let width = ui.available_width() - TABLE_WIDTH - 12.0;
             let height = ui.available_height().clamp(160.0, 900.0);
             ui.horizontal_top(|ui| {
-                let response = self.locus_plot(
-                    ui,
-                    (width, height),
-                    &points,
-                    &families,
-                    now,
-                    unit_axis,
-                    &mut hovered,
-                );
+                let plotted = self.locus_plot(ui, (width, height), &frame);
                 ui.vertical(|ui| {
                     ui.set_width(TABLE_WIDTH);
                     super::family_legend(ui, &entries, 2);
@@ -430,7 +421,7 @@ impl ModesView {
                     ui.separator();
                     self.mode_table(ui, key, label, unit);
                 });
-                response
+                plotted
             })
             .inner
         } else {
@@ -449,21 +440,14 @@ impl ModesView {
                     let used = ui.cursor().top() - top;
                     let width = ui.available_width();
                     let height = (visible - used - 8.0).max(160.0);
-                    let response = self.locus_plot(
-                        ui,
-                        (width, height),
-                        &points,
-                        &families,
-                        now,
-                        unit_axis,
-                        &mut hovered,
-                    );
+                    let plotted = self.locus_plot(ui, (width, height), &frame);
                     self.mode_table(ui, key, label, unit);
-                    response
+                    plotted
                 })
                 .inner
         };
-        if let Some((_, sel)) = hovered {
+        let (response, hovered) = plotted;
+        if let Some(sel) = hovered {
             let p = &points[sel.point];
             let m = &p.modes[sel.branch];
             response.clone().on_hover_text(format!(
@@ -557,34 +541,37 @@ fn short(v: f64) -> String {
 
 /// The step of a branch (roots of one family, by locus point) nearest its middle between two
 /// consecutive points that hold one root each: the arrow of increasing parameter.
-fn middle_step(pts: &[(usize, [f64; 2])]) -> Option<([f64; 2], [f64; 2])> {
-    let count = |i: usize| pts.iter().filter(|(k, _)| *k == i).count();
-    let first = pts.first()?.0;
-    let last = pts.last()?.0;
+fn middle_step(roots: &[Root]) -> Option<([f64; 2], [f64; 2])> {
+    let at = |i: usize| roots.iter().filter(move |r| r.at.point == i);
+    let single = |i: usize| at(i).count() == 1;
+    let (first, last) = (roots.first()?.at.point, roots.last()?.at.point);
     let mid = (first + last) / 2;
     (first..last)
-        .filter(|&i| count(i) == 1 && count(i + 1) == 1)
+        .filter(|&i| single(i) && single(i + 1))
         .min_by_key(|&i| i.abs_diff(mid))
         .and_then(|i| {
-            let a = pts.iter().find(|(k, _)| *k == i)?.1;
-            let b = pts.iter().find(|(k, _)| *k == i + 1)?.1;
+            let (a, b) = (at(i).next()?.xy, at(i + 1).next()?.xy);
             (a != b).then_some((a, b))
         })
 }
 
 #[cfg(test)]
 mod tests {
-    use super::{middle_step, short};
+    use super::{Root, Selection, middle_step, short};
 
     #[test]
     fn the_arrow_is_the_middle_step_of_single_roots() {
+        let root = |point, branch, xy| Root {
+            at: Selection { point, branch },
+            xy,
+        };
         let pts = [
-            (0, [0.0, 1.0]),
-            (1, [0.0, 2.0]),
-            (1, [5.0, 5.0]),
-            (2, [0.0, 3.0]),
-            (3, [0.0, 4.0]),
-            (4, [0.0, 5.0]),
+            root(0, 0, [0.0, 1.0]),
+            root(1, 0, [0.0, 2.0]),
+            root(1, 3, [5.0, 5.0]),
+            root(2, 0, [0.0, 3.0]),
+            root(3, 0, [0.0, 4.0]),
+            root(4, 0, [0.0, 5.0]),
         ];
         // Middle of points 0..4 is 2: the step 2 → 3 holds one root at each end.
         assert_eq!(middle_step(&pts), Some(([0.0, 3.0], [0.0, 4.0])));

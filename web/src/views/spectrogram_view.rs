@@ -198,6 +198,34 @@ fn picture(levels: &ColumnLevels, scale: ColourScale, palette: &Palette) -> egui
     image
 }
 
+/// Writes `image` into the texture in `slot` (made on first use, named `name`), texel for texel.
+fn upload(
+    slot: &mut Option<egui::TextureHandle>,
+    ctx: &egui::Context,
+    name: &str,
+    image: egui::ColorImage,
+) {
+    let options = egui::TextureOptions::NEAREST;
+    match slot {
+        Some(t) => t.set(image, options),
+        None => *slot = Some(ctx.load_texture(name, image, options)),
+    }
+}
+
+/// The spectrogram `texture` spread over `extent` ([t0, t1] s, [f0, f1] Hz) of a plot; unnamed,
+/// so a legend lists only the order lines.
+fn image_over(
+    texture: &egui::TextureHandle,
+    ([t0, t1], [f0, f1]): ([f64; 2], [f64; 2]),
+) -> PlotImage {
+    PlotImage::new(
+        "",
+        texture.id(),
+        PlotPoint::new(0.5 * (t0 + t1), 0.5 * (f0 + f1)),
+        egui::vec2((t1 - t0) as f32, (f1 - f0) as f32),
+    )
+}
+
 /// Viridis sampled at 256 levels, so a texel costs a table look-up.
 struct Palette([egui::Color32; 256]);
 
@@ -277,11 +305,7 @@ impl SpectrogramView {
         }
         self.levels.update(stream, live.epoch, bins);
         let image = picture(&self.levels, self.scale, &self.palette);
-        let options = egui::TextureOptions::NEAREST;
-        match &mut self.texture {
-            Some(t) => t.set(image, options),
-            None => self.texture = Some(ctx.load_texture("spectrogram", image, options)),
-        }
+        upload(&mut self.texture, ctx, "spectrogram", image);
         let t0 = stream.column_time(0).unwrap_or(0.0);
         let t1 = stream.column_time(cols - 1).unwrap_or(t0);
         let hop = stream.stft().config().hop as f64 / stream.stft().config().sample_rate;
@@ -428,13 +452,7 @@ impl SpectrogramView {
             && r.drawn_with != Some(self.scale)
         {
             let image = picture(&r.levels, self.scale, &self.palette);
-            let options = egui::TextureOptions::NEAREST;
-            match &mut r.texture {
-                Some(t) => t.set(image, options),
-                None => {
-                    r.texture = Some(ui.ctx().load_texture("spectrogram_pinned", image, options))
-                }
-            }
+            upload(&mut r.texture, ui.ctx(), "spectrogram_pinned", image);
             r.drawn_with = Some(self.scale);
         }
         let link = ui.make_persistent_id("spectrogram_time");
@@ -452,14 +470,8 @@ impl SpectrogramView {
             .include_y(0.0)
             .include_y(self.f_max)
             .show(ui, |plot_ui| {
-                if let (Some(texture), Some((tx, fy))) = (&self.texture, self.extent) {
-                    // Unnamed: the legend lists the order lines only.
-                    plot_ui.image(PlotImage::new(
-                        "",
-                        texture.id(),
-                        PlotPoint::new(0.5 * (tx[0] + tx[1]), 0.5 * (fy[0] + fy[1])),
-                        egui::vec2((tx[1] - tx[0]) as f32, (fy[1] - fy[0]) as f32),
-                    ));
+                if let (Some(texture), Some(extent)) = (&self.texture, self.extent) {
+                    plot_ui.image(image_over(texture, extent));
                 }
                 if let Some(w) = omega {
                     // Ω(t) is smooth on the plot's scale: at most ORDER_LINE_POINTS points (and
@@ -513,13 +525,7 @@ impl SpectrogramView {
                 .include_y(self.f_max)
                 .show(ui, |plot_ui| {
                     if let Some(texture) = &r.texture {
-                        let (tx, fy) = r.extent;
-                        plot_ui.image(PlotImage::new(
-                            "",
-                            texture.id(),
-                            PlotPoint::new(0.5 * (tx[0] + tx[1]), 0.5 * (fy[0] + fy[1])),
-                            egui::vec2((tx[1] - tx[0]) as f32, (fy[1] - fy[0]) as f32),
-                        ));
+                        plot_ui.image(image_over(texture, r.extent));
                     }
                 });
         }

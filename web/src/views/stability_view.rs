@@ -224,7 +224,6 @@ impl StabilityView {
         self.analysis.is_current(revision)
     }
 
-    /// Draws the view.
     /// Draws the view; `omega_now` (rad/s) is marked, and a click on the plot sets Ω there
     /// ([`picked_speed`](Self::picked_speed)).
     pub fn ui(&mut self, ui: &mut egui::Ui, omega_now: Option<f64>) {
@@ -284,7 +283,7 @@ impl StabilityView {
                     super::omega_now_line(plot_ui, w);
                 }
             });
-        self.picked_speed = super::clicked_speed(&plot).map(super::round_speed);
+        self.picked_speed = super::clicked_speed(&plot);
         plot.response.on_hover_text(
             "Click to set the rotor speed Ω there (the run goes on at the new speed)",
         );

@@ -148,19 +148,13 @@ impl TimePlot {
                     for (k, (name, i)) in members.iter().enumerate() {
                         let colour = LINE_COLOURS[k % LINE_COLOURS.len()];
                         let label = format!("{name} ({unit})");
-                        let points = match max_points {
-                            Some(m) => history.series_at_most(0, *i, t_min, m),
-                            None => history.series(0, *i, t_min),
-                        };
+                        let points = line(history, *i, t_min, max_points);
                         plot_ui.line(Line::new(label, points).color(colour));
                         // The pinned run's line, dashed, over the same times since the start.
                         if let Some(r) = reference.as_ref()
                             && let Some(j) = r.names.iter().position(|n| n == name)
                         {
-                            let pts = match max_points {
-                                Some(m) => r.history.series_at_most(0, j, t_min, m),
-                                None => r.history.series(0, j, t_min),
-                            };
+                            let pts = line(&r.history, j, t_min, max_points);
                             let pts: Vec<[f64; 2]> =
                                 pts.into_iter().take_while(|p| p[0] <= t_now).collect();
                             plot_ui.line(
@@ -175,6 +169,15 @@ impl TimePlot {
                 ui.add_space(gap);
             }
         }
+    }
+}
+
+/// Channel `y` of `history` against time (channel 0) from `t_min`, every row or at most
+/// `max_points` of them.
+fn line(history: &History, y: usize, t_min: f64, max_points: Option<usize>) -> Vec<[f64; 2]> {
+    match max_points {
+        Some(m) => history.series_at_most(0, y, t_min, m),
+        None => history.series(0, y, t_min),
     }
 }
 
