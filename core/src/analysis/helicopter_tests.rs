@@ -545,6 +545,72 @@ fn bad_inputs_are_named_errors() {
     assert!(e.to_string().contains("at (time)"));
 }
 
+/// A locus finished on several threads is the stepped one, bit for bit: each value's model and
+/// eigen-decomposition do not depend on the others, and the tracking runs in order, also after
+/// values stepped one at a time.
+#[test]
+fn a_locus_finished_on_threads_is_the_stepped_locus() {
+    let s = hammond(&[]);
+    let spec = SweepSpec {
+        param: OMEGA_KEY.into(),
+        from: 10.0,
+        to: 30.0,
+        steps: 21,
+        spacing: Spacing::Linear,
+    };
+    let sweep = || {
+        scenario_locus(
+            &s,
+            spec.clone(),
+            OperatingPoint::Equilibrium,
+            Frame::MultiBlade,
+        )
+        .unwrap()
+    };
+    let mut stepped = sweep();
+    while stepped.step().unwrap().is_some() {}
+    for threads in [2, 3] {
+        let mut threaded = sweep();
+        threaded.step().unwrap();
+        threaded.step().unwrap();
+        threaded.finish_on(threads).unwrap();
+        assert!(threaded.is_done());
+        assert_eq!(threaded.points(), stepped.points(), "{threads} threads");
+    }
+}
+
+/// A value that fails stops a threaded sweep with the error a stepped one gives, keeping the
+/// points before it.
+#[test]
+fn a_threaded_locus_stops_at_the_first_failing_value() {
+    let s = hammond(&[]);
+    let spec = SweepSpec {
+        param: "rotor.lag.damping".into(),
+        from: 4000.0,
+        to: -4000.0,
+        steps: 9,
+        spacing: Spacing::Linear,
+    };
+    let sweep =
+        || scenario_locus(&s, spec.clone(), OperatingPoint::Initial, Frame::MultiBlade).unwrap();
+    let mut stepped = sweep();
+    let stepped_error = loop {
+        match stepped.step() {
+            Ok(Some(_)) => {}
+            Ok(None) => panic!("a negative lag damping is refused"),
+            Err(e) => break e,
+        }
+    };
+    assert_eq!(
+        stepped.points().len(),
+        5,
+        "4000 down to 0 N·m·s/rad are accepted"
+    );
+    let mut threaded = sweep();
+    assert_eq!(threaded.finish_on(3).err(), Some(stepped_error));
+    assert_eq!(threaded.points(), stepped.points());
+}
+
 /// A root locus over rotor speed keeps each branch continuous: consecutive points of one
 /// branch are closer than any jump to another branch would be.
 #[test]

@@ -1,14 +1,17 @@
 //! Root locus over a parameter: one eigen-analysis per parameter value, with branches tracked
 //! from step to step so each mode is one continuous line. The sweep is sliceable: one
-//! [`LocusSweep::step`] per call, so an interactive front end can run it a slice per frame.
+//! [`LocusSweep::step`] per call, so an interactive front end can run it a slice per frame;
+//! [`LocusSweep::finish`] runs the rest with the values' models and eigen-decompositions on
+//! every core (they do not depend on each other) and the tracking in order.
 //!
 //! Branch tracking: cost c_{ji} = \|λ_i − λ_j\| / s + w_v (1 − \|v_jᴴ v_i\|) between branch j of
 //! the previous step and eigenpair i of this one (s the mean \|λ\| of the previous step, w_v = 1),
 //! minimized over one-to-one assignments (Hungarian algorithm).
 
 use super::assignment::min_cost_assignment;
+use super::parallel::map_ordered;
 use super::{AnalysisError, C64, DofInfo, Mode, eigen_decomposition, modes::mode_from_eigenvector};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
 /// How the parameter values are spaced.
@@ -126,7 +129,24 @@ impl LocusPoint {
     }
 }
 
-/// A root-locus sweep run one parameter value per [`step`](Self::step).
+/// |z| as √(re² + im²): the costs compare moduli of unit vectors' products and of
+/// eigenvalues far from the overflow range, where `hypot`'s care (libm's, several times
+/// slower) buys nothing.
+fn modulus(z: C64) -> f64 {
+    z.norm_sqr().sqrt()
+}
+
+/// The overlaps v_jᴴ w_i of the previous step's eigenvectors (columns of `prev`) with this
+/// step's (columns of `cur`), by faer's vectorized complex product (nalgebra's generic one
+/// for complex entries took a third of a 58-state locus).
+fn overlaps(prev: &DMatrix<C64>, cur: &DMatrix<C64>) -> faer::Mat<C64> {
+    let p = faer::MatRef::from_column_major_slice(prev.as_slice(), prev.nrows(), prev.ncols());
+    let c = faer::MatRef::from_column_major_slice(cur.as_slice(), cur.nrows(), cur.ncols());
+    p.adjoint() * c
+}
+
+/// A root-locus sweep run one parameter value per [`step`](Self::step), or to the end by
+/// [`finish`](Self::finish) (on every core natively).
 pub struct LocusSweep<F> {
     spec: SweepSpec,
     values: Vec<f64>,
@@ -137,7 +157,43 @@ pub struct LocusSweep<F> {
     n: Option<usize>,
 }
 
-impl<F: FnMut(f64) -> Result<LocusModel, AnalysisError>> LocusSweep<F> {
+/// What one parameter value gives independently of the others: its model, eigenpairs and
+/// labeled modes, in the eigen-solver's order (tracking puts them in branch order).
+struct Evaluated {
+    omega: f64,
+    n: usize,
+    eig: super::EigenDecomposition,
+    modes: Vec<Mode>,
+}
+
+/// Parameter values evaluated together by [`LocusSweep::finish`] before they are tracked: a
+/// bound on the memory held (each holds A and its eigenvectors, 80 KiB at 58 states).
+const PARALLEL_BATCH: usize = 64;
+
+/// The model, eigen-decomposition and labeled modes at `value`.
+fn evaluate<F: Fn(f64) -> Result<LocusModel, AnalysisError>>(
+    model: &F,
+    value: f64,
+) -> Result<Evaluated, AnalysisError> {
+    let lm = model(value)?;
+    let n = lm.a.nrows();
+    let eig = eigen_decomposition(&lm.a)?;
+    let mut v = vec![C64::new(0.0, 0.0); n];
+    let modes = (0..n)
+        .map(|i| {
+            v.copy_from_slice(eig.vectors.column(i).as_slice());
+            mode_from_eigenvector(&v, eig.values[i], &lm.dofs, lm.omega, lm.rotating_view)
+        })
+        .collect();
+    Ok(Evaluated {
+        omega: lm.omega,
+        n,
+        eig,
+        modes,
+    })
+}
+
+impl<F: Fn(f64) -> Result<LocusModel, AnalysisError> + Sync> LocusSweep<F> {
     /// A sweep over `spec`, calling `model(value)` for the state matrix at each value.
     pub fn new(spec: SweepSpec, model: F) -> Result<Self, AnalysisError> {
         let values = spec.values()?;
@@ -182,8 +238,46 @@ impl<F: FnMut(f64) -> Result<LocusModel, AnalysisError>> LocusSweep<F> {
         let Some(&value) = self.values.get(self.next) else {
             return Ok(None);
         };
-        let lm = (self.model)(value)?;
-        let n = lm.a.nrows();
+        let evaluated = evaluate(&self.model, value)?;
+        self.accept(value, evaluated)?;
+        Ok(self.points.last())
+    }
+
+    /// Computes every remaining value, the values' models and eigen-decompositions on every
+    /// core (one thread in wasm), and tracks the branches in order: the same points, bit for
+    /// bit, as [`step`](Self::step) to the end. On an error, the points before the failing value
+    /// are kept, as with `step`.
+    pub fn finish(&mut self) -> Result<(), AnalysisError> {
+        self.finish_on(super::parallel::worker_threads())
+    }
+
+    /// [`finish`](Self::finish) on `threads` threads.
+    pub(crate) fn finish_on(&mut self, threads: usize) -> Result<(), AnalysisError> {
+        while !self.is_done() {
+            if threads <= 1 {
+                self.step()?;
+                continue;
+            }
+            let end = (self.next + PARALLEL_BATCH).min(self.values.len());
+            let batch = self.values[self.next..end].to_vec();
+            for (value, evaluated) in batch
+                .iter()
+                .zip(map_ordered(&batch, threads, |&v| evaluate(&self.model, v)))
+            {
+                self.accept(*value, evaluated?)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Tracks the branches of the evaluated `value` from the previous point and stores it.
+    fn accept(&mut self, value: f64, ev: Evaluated) -> Result<(), AnalysisError> {
+        let Evaluated {
+            omega,
+            n,
+            eig,
+            modes,
+        } = ev;
         if let Some(n0) = self.n
             && n0 != n
         {
@@ -194,7 +288,6 @@ impl<F: FnMut(f64) -> Result<LocusModel, AnalysisError>> LocusSweep<F> {
             });
         }
         self.n = Some(n);
-        let eig = eigen_decomposition(&lm.a)?;
         let order: Vec<usize> = match &self.prev {
             None => {
                 let mut o: Vec<usize> = (0..n).collect();
@@ -208,51 +301,42 @@ impl<F: FnMut(f64) -> Result<LocusModel, AnalysisError>> LocusSweep<F> {
                 o
             }
             Some((pv, pvec)) => {
-                let scale = (pv.iter().map(|l| l.norm()).sum::<f64>() / n.max(1) as f64).max(1e-9);
+                let scale =
+                    (pv.iter().map(|l| modulus(*l)).sum::<f64>() / n.max(1) as f64).max(1e-9);
                 let mut cost = vec![0.0; n * n];
-                let overlap = pvec.adjoint() * &eig.vectors;
+                let overlap = overlaps(pvec, &eig.vectors);
                 for j in 0..n {
                     for i in 0..n {
-                        let dl = (eig.values[i] - pv[j]).norm() / scale;
-                        let sim = overlap[(j, i)].norm();
+                        let dl = modulus(eig.values[i] - pv[j]) / scale;
+                        let sim = modulus(overlap[(j, i)]);
                         cost[j * n + i] = dl + (1.0 - sim.min(1.0));
                     }
                 }
                 min_cost_assignment(&cost, n)
             }
         };
-        let mut v = vec![C64::new(0.0, 0.0); n];
-        let mut modes = Vec::with_capacity(n);
+        let mut slots: Vec<Option<Mode>> = modes.into_iter().map(Some).collect();
+        let mut branch_modes = Vec::with_capacity(n);
         let mut vals = Vec::with_capacity(n);
         let mut vecs = DMatrix::<C64>::zeros(n, n);
         for (b, &i) in order.iter().enumerate() {
-            let col: DVector<C64> = eig.vectors.column(i).into_owned();
-            for (r, c) in col.iter().enumerate() {
-                v[r] = *c;
-            }
-            modes.push(mode_from_eigenvector(
-                &v,
-                eig.values[i],
-                &lm.dofs,
-                lm.omega,
-                lm.rotating_view,
-            ));
+            branch_modes.push(slots[i].take().expect("an assignment is a permutation"));
             vals.push(eig.values[i]);
-            vecs.set_column(b, &col);
+            vecs.set_column(b, &eig.vectors.column(i));
         }
         self.prev = Some((vals, vecs));
         self.points.push(LocusPoint {
             param: value,
-            omega: lm.omega,
-            modes,
+            omega,
+            modes: branch_modes,
         });
         self.next += 1;
-        Ok(self.points.last())
+        Ok(())
     }
 
-    /// Runs every remaining step and returns the locus.
+    /// Runs every remaining value ([`finish`](Self::finish)) and returns the locus.
     pub fn run(mut self) -> Result<Vec<LocusPoint>, AnalysisError> {
-        while self.step()?.is_some() {}
+        self.finish()?;
         Ok(self.points)
     }
 }

@@ -21,6 +21,7 @@ mod linearize;
 mod locus;
 mod mbc;
 mod modes;
+mod parallel;
 mod step_limit;
 mod step_response;
 mod studies;

@@ -277,8 +277,10 @@ pub fn scenario_locus(
     spec: SweepSpec,
     at: OperatingPoint,
     frame: Frame,
-) -> Result<LocusSweep<impl FnMut(f64) -> Result<LocusModel, AnalysisError> + use<>>, AnalysisError>
-{
+) -> Result<
+    LocusSweep<impl Fn(f64) -> Result<LocusModel, AnalysisError> + Send + Sync + use<>>,
+    AnalysisError,
+> {
     s.get(&spec.param).map_err(scenario_err)?;
     let base = s.clone();
     let key = spec.param.clone();
@@ -370,11 +372,18 @@ pub trait SliceableSweep {
     fn progress(&self) -> (usize, usize);
     /// The points computed so far.
     fn points(&self) -> &[LocusPoint];
+    /// Computes every remaining value (on every core natively, see [`LocusSweep::finish`]).
+    fn finish(&mut self) -> Result<(), AnalysisError>;
 }
 
-impl<F: FnMut(f64) -> Result<super::LocusModel, AnalysisError>> SliceableSweep for LocusSweep<F> {
+impl<F: Fn(f64) -> Result<super::LocusModel, AnalysisError> + Sync> SliceableSweep
+    for LocusSweep<F>
+{
     fn step(&mut self) -> Result<(), AnalysisError> {
         LocusSweep::step(self).map(|_| ())
+    }
+    fn finish(&mut self) -> Result<(), AnalysisError> {
+        LocusSweep::finish(self)
     }
     fn is_done(&self) -> bool {
         LocusSweep::is_done(self)
@@ -412,9 +421,7 @@ pub fn campbell(
     let nb = s.helicopter().map_or(0, |h| h.rotor.blade_count);
     let (mut rotating, fixed) = campbell_sweeps(s, spec, at)?;
     let run = |sw: &mut LocusSweepBox| -> Result<Vec<LocusPoint>, AnalysisError> {
-        while !sw.is_done() {
-            sw.step()?;
-        }
+        sw.finish()?;
         Ok(sw.points().to_vec())
     };
     let rotating = run(&mut rotating)?;
@@ -706,38 +713,43 @@ pub fn stability(s: &Scenario, omegas: &[f64]) -> Result<Vec<StabilityPoint>, An
         });
     }
     let base = constant_speed(s, "stability against rotor speed")?;
-    let mut out = Vec::with_capacity(omegas.len());
-    for &w in omegas {
-        let mut sc = base.clone();
-        sc.set(OMEGA_KEY, &format!("{w:e}")).map_err(scenario_err)?;
-        let mut op = operating_point(&sc, OperatingPoint::Equilibrium)?;
-        let frame = resolve_frame(&sc, &op.model, Frame::Auto);
-        let periodic = frame == Frame::MultiBlade && is_periodic(&mut op)?;
-        let point = if periodic {
-            let fl = scenario_floquet(&sc)?;
-            let m = least_stable_of(fl.modes.iter().map(|m| &m.mode), w)
-                .ok_or_else(|| AnalysisError::Unsupported("no non-neutral Floquet mode".into()))?;
-            StabilityPoint {
-                omega: w,
-                max_re: m.re,
-                label: m.label.clone(),
-                freq_rad_s: m.freq_rad_s,
-                method: "floquet".into(),
-            }
-        } else {
-            let (a, dofs, omega) = state_matrix(&mut op.model, op.time, &op.state, frame)?;
-            let modes = modes_of(&a, &dofs, omega)?;
-            let m = least_stable_of(modes.iter(), w)
-                .ok_or_else(|| AnalysisError::Unsupported("no non-neutral mode".into()))?;
-            StabilityPoint {
-                omega: w,
-                max_re: m.re,
-                label: m.label.clone(),
-                freq_rad_s: m.freq_rad_s,
-                method: "eigen".into(),
-            }
-        };
-        out.push(point);
-    }
-    Ok(out)
+    let threads = super::parallel::worker_threads();
+    super::parallel::map_ordered(omegas, threads, |&w| stability_point(&base, w))
+        .into_iter()
+        .collect()
+}
+
+/// One point of [`stability`]: the least stable mode of `base` at rotor speed `w`, by Floquet
+/// where the multi-blade system is periodic, else by the eigenvalues.
+fn stability_point(base: &Scenario, w: f64) -> Result<StabilityPoint, AnalysisError> {
+    let mut sc = base.clone();
+    sc.set(OMEGA_KEY, &format!("{w:e}")).map_err(scenario_err)?;
+    let mut op = operating_point(&sc, OperatingPoint::Equilibrium)?;
+    let frame = resolve_frame(&sc, &op.model, Frame::Auto);
+    let periodic = frame == Frame::MultiBlade && is_periodic(&mut op)?;
+    let point = if periodic {
+        let fl = scenario_floquet(&sc)?;
+        let m = least_stable_of(fl.modes.iter().map(|m| &m.mode), w)
+            .ok_or_else(|| AnalysisError::Unsupported("no non-neutral Floquet mode".into()))?;
+        StabilityPoint {
+            omega: w,
+            max_re: m.re,
+            label: m.label.clone(),
+            freq_rad_s: m.freq_rad_s,
+            method: "floquet".into(),
+        }
+    } else {
+        let (a, dofs, omega) = state_matrix(&mut op.model, op.time, &op.state, frame)?;
+        let modes = modes_of(&a, &dofs, omega)?;
+        let m = least_stable_of(modes.iter(), w)
+            .ok_or_else(|| AnalysisError::Unsupported("no non-neutral mode".into()))?;
+        StabilityPoint {
+            omega: w,
+            max_re: m.re,
+            label: m.label.clone(),
+            freq_rad_s: m.freq_rad_s,
+            method: "eigen".into(),
+        }
+    };
+    Ok(point)
 }
