@@ -8,6 +8,7 @@ mod npy;
 mod output;
 mod commands;
 mod interrupt;
+mod row_writer;
 
 /// RotorLab: rotorcraft dynamics from the command line.
 #[derive(Parser)]

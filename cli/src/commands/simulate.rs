@@ -2,6 +2,7 @@
 //! writes every channel as CSV; `rotorlab channels SCENARIO` lists the channels with units.
 
 use super::args::{ScenarioArgs, load_scenario};
+use crate::row_writer::{RowFormat, RowWriter};
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rotorlab::models::helicopter::Simulation;
@@ -164,17 +165,17 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     } else {
         None
     };
-    let sink: Box<dyn Write> = match &args.out {
+    let sink: Box<dyn Write + Send> = match &args.out {
         Some(p) => Box::new(BufWriter::new(
             File::create(p).map_err(|e| format!("{}: {e}", p.display()))?,
         )),
         None => Box::new(BufWriter::new(std::io::stdout())),
     };
     // CSV: the header through the csv crate (it quotes a name that needs it); the rows, finite
-    // numbers only, are written directly: shortest round-trip decimals (ryu) into one reused
-    // line, so that writing costs no allocation per value or per row. NPY: the header, then
-    // each row's raw float64 bytes.
-    let mut csv = match &npy_header {
+    // numbers only, go to a writer thread (shortest round-trip decimals into one reused line,
+    // no allocation per value or per row), which formats them while the run goes on. NPY: the
+    // header, then each row's raw float64 bytes, the same way.
+    let sink = match &npy_header {
         Some(h) => {
             let mut sink = sink;
             sink.write_all(h).map_err(io_error)?;
@@ -186,6 +187,8 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
             header.into_inner().map_err(|e| io_error(e.into_error()))?
         }
     };
+    let format = if npy { RowFormat::Npy } else { RowFormat::Csv };
+    let mut rows_out = RowWriter::start(sink, names.len(), format, io_error);
     // About 19 characters a value (shortest round-trip decimals and a comma), or 8 bytes.
     let per_value = if npy { 8.0 } else { 19.0 };
     let estimate_mb = rows as f64 * names.len() as f64 * per_value / 1e6;
@@ -206,12 +209,9 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     let started = Instant::now();
     let mut shown = false;
     let mut buf = vec![0.0; names.len()];
-    let mut line: Vec<u8> = Vec::with_capacity(24 * names.len());
-    let mut float = ryu::Buffer::new();
     let mut collected: Vec<f64> = Vec::new();
     let mut speeds: Vec<f64> = Vec::new();
-    let mut written: u64 = 0;
-    let mut write_row = |sim: &mut Simulation, csv: &mut Box<dyn Write>| -> Result<(), RowError> {
+    let mut write_row = |sim: &mut Simulation, out: &mut RowWriter| -> Result<(), RowError> {
         // A row is written whole and finite, or not at all.
         let time = sim.time();
         sim.try_sample(&mut buf).map_err(|e| {
@@ -226,28 +226,14 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
                 names[i], buf[i]
             )));
         }
-        line.clear();
-        if npy {
-            crate::npy::row(&buf, &mut line);
-        } else {
-            for (i, v) in buf.iter().enumerate() {
-                if i > 0 {
-                    line.push(b',');
-                }
-                line.extend_from_slice(float.format_finite(*v).as_bytes());
-            }
-            line.push(b'\n');
-        }
-        csv.write_all(&line)
-            .map_err(|e| RowError::Output(io_error(e)))?;
-        written += 1;
+        out.push(&buf).map_err(RowError::Output)?;
         if let Some(i) = spectrogram_index {
             collected.push(buf[i]);
             speeds.push(buf[1]);
         }
         Ok(())
     };
-    write_row(&mut sim, &mut csv).map_err(RowError::into_message)?;
+    write_row(&mut sim, &mut rows_out).map_err(RowError::into_message)?;
     let mut failure = None;
     let interrupt = crate::interrupt::Interrupt::install();
     for k in 1..=steps {
@@ -274,7 +260,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
             break;
         }
         if k % args.every as u64 == 0 {
-            match write_row(&mut sim, &mut csv) {
+            match write_row(&mut sim, &mut rows_out) {
                 Ok(()) => {}
                 Err(RowError::Output(e)) => return Err(e),
                 Err(RowError::RunStopped(e)) => {
@@ -293,8 +279,8 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         }
     }
     bar.finish_and_clear();
-    csv.flush().map_err(io_error)?;
-    drop(csv);
+    let written = rows_out.rows();
+    drop(rows_out.finish()?);
     if let (true, Some(path)) = (npy && written != rows, &args.out) {
         // The run stopped early: the header's row count says how many rows it holds.
         let mut file = File::options()
