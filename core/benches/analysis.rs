@@ -2,7 +2,8 @@
 //! lag and feather, 2-bladed tail rotor, holds and speed controllers): one linearization (A
 //! by central differences in the tangent space) plus the eigen-decomposition with
 //! eigenvectors, one eigen-decomposition alone, and a 200-point root locus over the rotor
-//! speed (scenario rebuilt, linearized, decomposed, labeled and branch-tracked per point).
+//! speed (scenario rebuilt, linearized, decomposed, labeled and branch-tracked per point), on
+//! one thread and on every core (`LocusSweep::finish`).
 //! Target: the 200-point locus under 100 ms natively.
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -99,6 +100,32 @@ fn bench(c: &mut Criterion) {
             black_box(eigen_decomposition(&af).expect("decomposes"))
         })
     });
+    state_jacobian(
+        &mut hf,
+        0.0,
+        &xf,
+        1e-6,
+        |h, j| h.tangent_scale(&xf, j),
+        &mut af,
+    )
+    .expect("linearizes");
+    c.bench_function("analysis/linearize_A_seed_spinup_full", |b| {
+        b.iter(|| {
+            state_jacobian(
+                &mut hf,
+                0.0,
+                &xf,
+                1e-6,
+                |h, j| h.tangent_scale(&xf, j),
+                &mut af,
+            )
+            .expect("linearizes");
+            black_box(&af);
+        })
+    });
+    c.bench_function("analysis/eigen_decomposition_seed_spinup_full", |b| {
+        b.iter(|| black_box(eigen_decomposition(&af).expect("decomposes")))
+    });
     c.bench_function("analysis/build_and_label_seed_spinup_full", |b| {
         b.iter(|| {
             let h = Helicopter::new(&free).expect("builds");
@@ -121,20 +148,31 @@ fn bench(c: &mut Criterion) {
             black_box(sweep.run().expect("sweep runs"))
         })
     });
-    g.bench_function("locus_200_points_seed_spinup_full", |b| {
-        b.iter(|| {
-            let spec = SweepSpec {
-                param: OMEGA_KEY.into(),
-                from: 10.0,
-                to: 44.4,
-                steps: 200,
-                spacing: Spacing::Linear,
-            };
-            let sweep = scenario_locus(&free, spec, OperatingPoint::Initial, Frame::Rotating)
-                .expect("sweep starts");
-            black_box(sweep.run().expect("sweep runs"))
-        })
-    });
+    for (name, threads) in [
+        ("locus_200_points_seed_spinup_full", None),
+        ("locus_200_points_seed_spinup_full_one_thread", Some(1)),
+    ] {
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                let spec = SweepSpec {
+                    param: OMEGA_KEY.into(),
+                    from: 10.0,
+                    to: 44.4,
+                    steps: 200,
+                    spacing: Spacing::Linear,
+                };
+                let mut sweep =
+                    scenario_locus(&free, spec, OperatingPoint::Initial, Frame::Rotating)
+                        .expect("sweep starts");
+                match threads {
+                    Some(t) => sweep.finish_on(t),
+                    None => sweep.finish(),
+                }
+                .expect("sweep runs");
+                black_box(sweep.into_points())
+            })
+        });
+    }
     g.finish();
 }
 

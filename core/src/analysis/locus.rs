@@ -251,8 +251,8 @@ impl<F: Fn(f64) -> Result<LocusModel, AnalysisError> + Sync> LocusSweep<F> {
         self.finish_on(super::parallel::worker_threads())
     }
 
-    /// [`finish`](Self::finish) on `threads` threads.
-    pub(crate) fn finish_on(&mut self, threads: usize) -> Result<(), AnalysisError> {
+    /// [`finish`](Self::finish) on `threads` threads (1: on the caller's thread only).
+    pub fn finish_on(&mut self, threads: usize) -> Result<(), AnalysisError> {
         while !self.is_done() {
             if threads <= 1 {
                 self.step()?;
