@@ -107,7 +107,8 @@ pub fn eigen_once_native() -> Result<f64, String> {
 }
 
 /// A root locus of `points` values of Ω from 10 to 44.4 rad/s (rotating frame, initial
-/// state); returns the sum over all points of the eigenvalues' real parts (a checksum).
+/// state), on one thread; returns the sum over all points of the eigenvalues' real parts (a
+/// checksum).
 pub fn locus_native(points: usize) -> Result<f64, String> {
     let spec = SweepSpec {
         param: OMEGA_KEY.into(),
@@ -116,14 +117,17 @@ pub fn locus_native(points: usize) -> Result<f64, String> {
         steps: points,
         spacing: Spacing::Linear,
     };
-    let sweep = scenario_locus(
+    let mut sweep = scenario_locus(
         seed_at_full_speed()?,
         spec,
         OperatingPoint::Initial,
         Frame::Rotating,
     )
     .map_err(|e| format!("{e}"))?;
-    let pts = sweep.run().map_err(|e| format!("{e}"))?;
+    // One thread natively too, so that the ratio compares the code and not the core count
+    // (wasm has no threads).
+    sweep.finish_on(1).map_err(|e| format!("{e}"))?;
+    let pts = sweep.into_points();
     Ok(pts.iter().flat_map(|p| p.modes.iter()).map(|m| m.re).sum())
 }
 
