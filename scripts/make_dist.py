@@ -28,6 +28,7 @@ HASH_CHARS = 12
 WASM = "pkg/rotorlab_web_bg.wasm"
 GLUE = "pkg/rotorlab_web.js"
 MAIN = "main.js"
+WORKER = "sim_worker.js"
 STYLE = "style.css"
 INDEX = "index.html"
 COMPRESSED_SUFFIXES = (".wasm", ".js")
@@ -124,7 +125,7 @@ def main():
     parser.add_argument("--to", dest="dst", default="dist")
     args = parser.parse_args()
     src, dst = args.src, args.dst
-    for name in (WASM, GLUE, MAIN, STYLE, INDEX):
+    for name in (WASM, GLUE, WORKER, MAIN, STYLE, INDEX):
         if not os.path.isfile(os.path.join(src, name)):
             sys.exit(f"make_dist: {os.path.join(src, name)} is missing: run scripts/build_web.sh release first")
     if os.path.isdir(dst):
@@ -137,8 +138,12 @@ def main():
     glue = read(src, GLUE).decode()
     glue = replace_once(glue, "'rotorlab_web_bg.wasm'", repr(os.path.basename(names[WASM])), GLUE).encode()
     names[GLUE] = hashed_name(GLUE, glue)
+    worker = read(src, WORKER).decode()
+    worker = replace_once(worker, '"./pkg/rotorlab_web.js"', json.dumps("./" + names[GLUE]), WORKER).encode()
+    names[WORKER] = hashed_name(WORKER, worker)
     main_js = read(src, MAIN).decode()
-    main_js = replace_once(main_js, '"./pkg/rotorlab_web.js"', json.dumps("./" + names[GLUE]), MAIN).encode()
+    main_js = replace_once(main_js, '"./pkg/rotorlab_web.js"', json.dumps("./" + names[GLUE]), MAIN)
+    main_js = replace_once(main_js, '"./sim_worker.js"', json.dumps("./" + names[WORKER]), MAIN).encode()
     names[MAIN] = hashed_name(MAIN, main_js)
     style = read(src, STYLE)
     names[STYLE] = hashed_name(STYLE, style)
@@ -147,7 +152,7 @@ def main():
     index = replace_once(index, 'src="main.js"', f'src="{names[MAIN]}"', INDEX)
     index = replace_once(index, '<html lang="en">', '<html lang="en" data-offline="yes">', INDEX)
 
-    for name, data in ((WASM, wasm), (GLUE, glue), (MAIN, main_js), (STYLE, style)):
+    for name, data in ((WASM, wasm), (GLUE, glue), (WORKER, worker), (MAIN, main_js), (STYLE, style)):
         path = write(dst, names[name], data)
         if path.endswith(COMPRESSED_SUFFIXES):
             # The wasm is copied unchanged: its compressed copies are www/'s.
@@ -156,7 +161,7 @@ def main():
     # GitHub Pages: serve the files as they are (no Jekyll processing).
     write(dst, ".nojekyll", b"")
 
-    files = ["./"] + [names[n] for n in (STYLE, MAIN, GLUE, WASM)]
+    files = ["./"] + [names[n] for n in (STYLE, MAIN, WORKER, GLUE, WASM)]
     # The build's name: its file names (which hash their contents), its index.html and the
     # worker's own text, so that any change gives a new worker and a new cache.
     digest = hashlib.sha256("\n".join(files).encode())
@@ -166,7 +171,7 @@ def main():
     write(dst, "sw.js", service_worker(f"rotorlab-{build}", files).encode())
     total = sum(os.path.getsize(os.path.join(d, f)) for d, _, fs in os.walk(dst) for f in fs)
     print(f"make_dist: {dst}/ written (build {build}, {total} bytes with the compressed copies)")
-    for name in (INDEX, "sw.js", *[names[n] for n in (STYLE, MAIN, GLUE, WASM)]):
+    for name in (INDEX, "sw.js", *[names[n] for n in (STYLE, MAIN, WORKER, GLUE, WASM)]):
         print(f"  {name}")
 
 

@@ -1,7 +1,9 @@
 // Boots the RotorLab wasm app on the canvas and keeps the page honest about its state:
 // a loading indicator while the wasm downloads, and a readable message (never a dead canvas)
 // when the browser has no WebGPU or WebGL2, when loading fails (with a retry), or when the app
-// panics. `window.rotorlab` exposes the app's status for the browser tests.
+// panics. `window.rotorlab` exposes the app's status for the browser tests. The live simulation
+// steps in a Web Worker (sim_worker.js) beside the drawing; `?worker=0` in the address, or a
+// browser without module workers, keeps it in the page's frame loop.
 import init, { WebHandle } from "./pkg/rotorlab_web.js";
 
 const canvas = document.getElementById("rotorlab_canvas");
@@ -28,6 +30,17 @@ function browserHasGraphics() {
     return !!document.createElement("canvas").getContext("webgl2");
   } catch (_) {
     return false;
+  }
+}
+
+// The simulation's worker, or null where it cannot be had (the app then steps in the frame).
+function simulationWorker() {
+  if (new URLSearchParams(window.location.search).get("worker") === "0") return null;
+  try {
+    return new Worker(new URL("./sim_worker.js", import.meta.url), { type: "module" });
+  } catch (err) {
+    console.warn("RotorLab steps its simulation in the page: no worker could be started:", err);
+    return null;
   }
 }
 
@@ -72,7 +85,7 @@ async function boot() {
     if (window.rotorlab.status().ready) loading.classList.add("hidden");
   }, 200);
   try {
-    await handle.start(canvas);
+    await handle.start(canvas, simulationWorker());
   } catch (err) {
     clearInterval(watch);
     showMessage(

@@ -204,12 +204,12 @@ async function testPageMessages(base) {
 
 // Opens the link `fragment` in a new page of `context`; with `start` (the default) presses the
 // lesson's Start button (a lesson opens paused at t = 0). `opened` is the status before that.
-async function openLesson(context, base, fragment, log, { start = true } = {}) {
+async function openLesson(context, base, fragment, log, { start = true, query = "" } = {}) {
   const page = await context.newPage();
   const lines = log || [];
   page.on("console", (m) => lines.push(`[console.${m.type()}] ${m.text()}`));
   page.on("pageerror", (e) => lines.push(`[pageerror] ${e.message}`));
-  await page.goto(`${base}/#${fragment}`, { waitUntil: "load" });
+  await page.goto(`${base}/${query}#${fragment}`, { waitUntil: "load" });
   const opened = await waitReady(page);
   if (opened.pageError) throw new Error(`page error: ${opened.pageError}\n${lines.join("\n")}`);
   if (start) await startRun(page);
@@ -428,14 +428,17 @@ async function testLessons(base, figures) {
     }
     // At 10× and as fast as possible: the real-time factor the page reaches on this machine
     // (a run long enough not to finish while it is measured), in vacuum and with the rotors in air
-    // (the seed helicopter with blade-element aerodynamics, and the five-blade rotor's lesson).
-    for (const [fragment, label] of [
-      ["lesson=spinup&speed=10", "spinup: real-time factor at 10x"],
-      ["lesson=spinup&speed=max", "spinup: real-time factor at max"],
-      ["lesson=spinup&preset=seed-in-air&speed=max", "seed-in-air: real-time factor at max"],
-      ["lesson=thrust&speed=max", "thrust (five-blade rotor in air): real-time factor at max"],
+    // (the seed helicopter with blade-element aerodynamics, and the five-blade rotor's lesson),
+    // stepped in the simulation's worker; and the seed helicopter in air stepped in the frame
+    // (`?worker=0`), for comparison.
+    for (const [fragment, label, query] of [
+      ["lesson=spinup&speed=10", "spinup: real-time factor at 10x", ""],
+      ["lesson=spinup&speed=max", "spinup: real-time factor at max", ""],
+      ["lesson=spinup&preset=seed-in-air&speed=max", "seed-in-air: real-time factor at max", ""],
+      ["lesson=thrust&speed=max", "thrust (five-blade rotor in air): real-time factor at max", ""],
+      ["lesson=spinup&preset=seed-in-air&speed=max", "seed-in-air stepped in the frame (?worker=0): real-time factor at max", "?worker=0"],
     ]) {
-      const { page } = await openLesson(context, base, `${fragment}&run.duration=600`);
+      const { page } = await openLesson(context, base, `${fragment}&run.duration=600`, undefined, { query });
       await page.waitForTimeout(2000);
       const a = await status(page); const t0 = Date.now();
       await page.waitForTimeout(4000);
@@ -445,6 +448,7 @@ async function testLessons(base, figures) {
       figures[`${label}: frames per second (SwiftShader)`] = +((b.frames - a.frames) / wall).toFixed(1);
       check(!b.paused && !b.last_error && b.preset === (fragment.match(/preset=([^&]+)/)?.[1] ?? b.preset),
         `${label}: still running after ${b.sim_time.toFixed(1)} s (${b.preset})`, b.last_error || "");
+      check(b.sim_worker === (query === ""), `${label}: the run steps ${query ? "in the frame" : "in the simulation's worker"} (sim_worker ${b.sim_worker})`);
       await page.close();
     }
   } catch (err) {

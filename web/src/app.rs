@@ -513,6 +513,12 @@ impl RotorLabApp {
     fn advance(&mut self, dt: f64) {
         if self.paused {
             self.real_time_factor = 0.0;
+            if let Some(r) = self.session.runner_mut() {
+                r.paused_frame();
+                if let Some(msg) = r.stopped() {
+                    self.last_error = Some(msg.to_owned());
+                }
+            }
             return;
         }
         let speed = SPEEDS[self.speed].1;
@@ -615,7 +621,6 @@ impl RotorLabApp {
     /// (arrows roll and pitch, W/S throttle, A/D yaw), as live inputs of the running model.
     fn manual_sticks(&mut self, ctx: &egui::Context, widget_focused: bool) {
         use crate::quadrotor::flight::{Keys, sticks};
-        use rotorlab::models::Linearizable;
         use rotorlab::models::quadrotor::ControlMode;
         let Some(q) = self.session.scenario().quadrotor() else {
             return;
@@ -640,10 +645,7 @@ impl RotorLabApp {
         };
         if let Some(r) = self.session.runner_mut() {
             // The manual model's inputs are the sticks; they are always in range.
-            let _ = r
-                .simulation_mut()
-                .model_mut()
-                .set_inputs(&sticks(&base, keys));
+            r.set_model_inputs(&sticks(&base, keys));
         }
     }
 
@@ -741,6 +743,7 @@ impl RotorLabApp {
             sim_cpu_ms: self.sim_cpu_ms,
             fps: self.frame_rate.fps(),
             light: self.light,
+            sim_worker: self.session.runner().is_ok_and(|r| r.linked()),
             slow_offer: self.frame_rate.is_slow() && !self.light,
             waiting_to_start: self.waiting_to_start(),
             pinned_run: self.pinned_run().map(str::to_owned),

@@ -13,10 +13,13 @@ mod mode_shape;
 mod params;
 mod plot_export;
 pub mod quadrotor;
+#[cfg(target_arch = "wasm32")]
+mod remote;
 pub mod render;
 mod runner;
 mod session;
 pub mod status;
+pub mod stepper;
 pub mod twin_rotor;
 mod url_state;
 mod views;
@@ -26,5 +29,5 @@ pub mod worksheet;
 
 pub use app::{AppOptions, FileSaver, RotorLabApp, UrlSink};
 pub use helicopter::scene::{BLADE_COLORS, HelicopterScene};
-pub use runner::{SimRunner, Speed};
+pub use runner::{LinkFactory, SimRunner, Speed, set_link_factory};
 pub use url_state::UrlState;

@@ -1,12 +1,17 @@
-//! [`SimRunner`]: the live helicopter simulation of the page. It advances the core's
-//! [`Simulation`] inside the frame loop under a CPU-time budget (so the UI keeps its frame rate),
-//! records channel histories for the plots and feeds the live spectrogram. A blow-up stops the
+//! [`SimRunner`]: the live simulation of the page. It advances the core's [`Simulation`]
+//! inside the frame loop under a CPU-time budget (so the UI keeps its frame rate), or, where a
+//! link to a stepping side beside the drawing is installed ([`set_link_factory`]: the page's Web
+//! Worker), grants that side the steps real time asks for and takes back its batches. Either way
+//! it records channel histories for the plots and feeds the live spectrogram. A blow-up stops the
 //! run with the core's message and keeps the last good state on screen.
 
 use crate::history::History;
+use crate::stepper::{Batch, Command, Link};
+use rotorlab::models::Linearizable as _;
 use rotorlab::models::helicopter::Simulation;
 use rotorlab::scenario::Scenario;
 use rotorlab::signal::{Detrend, Scaling, StftConfig, StreamingSpectrogram, Window};
+use std::cell::RefCell;
 
 /// How fast simulated time runs against real time.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -54,6 +59,25 @@ fn next_epoch() -> u64 {
     NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
+/// Fastest simulated time against real time a linked run is granted at
+/// [`Speed::AsFastAsPossible`] (a cheap model would otherwise run to its end in a frame, and its
+/// rows would flood the page).
+const MAX_LINKED_FACTOR: f64 = 100.0;
+
+thread_local! {
+    /// Makes the link of each new run to the stepping side; none: runs step in the frame.
+    static LINK_FACTORY: RefCell<Option<LinkFactory>> = const { RefCell::new(None) };
+}
+
+/// Makes a [`Link`] for a new run.
+pub type LinkFactory = Box<dyn Fn() -> Box<dyn Link>>;
+
+/// Installs (or with `None` removes) the factory of links for the runs created after it on this
+/// thread: the page installs its worker's.
+pub fn set_link_factory(factory: Option<LinkFactory>) {
+    LINK_FACTORY.with(|f| *f.borrow_mut() = factory);
+}
+
 /// What one call of [`SimRunner::advance`] did.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Advance {
@@ -80,6 +104,15 @@ pub struct SimRunner {
     backlog: f64,
     /// Blade 1's tip at every history row (a bladed rotor only), for the 3D view's tip path.
     tips: TipTrail,
+    /// The stepping side of a linked run (then `sim` is the copy the 3D view draws, set to each
+    /// batch's state, and never steps itself).
+    link: Option<Box<dyn Link>>,
+    /// The linked run's number: batches of an older one are dropped.
+    epoch: u64,
+    /// The stepping side has been told to take no more steps (the page is paused).
+    held: bool,
+    /// The model inputs last sent to the stepping side.
+    sent_inputs: Vec<f64>,
 }
 
 /// Tip positions of the main rotor's first blade at the history rate (world, m, with the time
@@ -123,8 +156,15 @@ impl TipTrail {
 }
 
 impl SimRunner {
-    /// Builds the simulation of `scenario` at t = 0.
+    /// Builds the simulation of `scenario` at t = 0 (stepped beside the drawing when a link
+    /// factory is installed).
     pub fn new(scenario: &Scenario) -> Result<Self, String> {
+        let link = LINK_FACTORY.with(|f| f.borrow().as_ref().map(|make| make()));
+        Self::with_link(scenario, link)
+    }
+
+    /// Builds the simulation of `scenario` at t = 0, stepped through `link` if one is given.
+    fn with_link(scenario: &Scenario, mut link: Option<Box<dyn Link>>) -> Result<Self, String> {
         let mut sim = Simulation::new(scenario).map_err(|e| e.to_string())?;
         let n = sim.channel_names().len();
         let mut sample = vec![0.0; n];
@@ -132,6 +172,15 @@ impl SimRunner {
         let record_stride = ((1.0 / HISTORY_RATE) / sim.dt()).round().max(1.0) as u64;
         let mut history = History::new(n, HISTORY_ROWS);
         history.push(&sample);
+        let epoch = next_epoch();
+        if let Some(link) = link.as_mut() {
+            link.send(Command::Start {
+                epoch,
+                scenario: scenario.to_toml(),
+                record_stride,
+                duration: scenario.run.duration,
+            });
+        }
         Ok(Self {
             sim,
             sample,
@@ -144,7 +193,16 @@ impl SimRunner {
             duration: scenario.run.duration,
             backlog: 0.0,
             tips: TipTrail::default(),
+            link,
+            epoch,
+            held: true,
+            sent_inputs: Vec::new(),
         })
+    }
+
+    /// Whether the run steps beside the drawing (a linked run).
+    pub fn linked(&self) -> bool {
+        self.link.is_some()
     }
 
     /// Starts (or restarts) the live spectrogram on channel `name`.
@@ -181,6 +239,9 @@ impl SimRunner {
         budget_ms: f64,
         clock_ms: &dyn Fn() -> f64,
     ) -> Advance {
+        if self.link.is_some() {
+            return self.advance_linked(real_dt, speed);
+        }
         let mut report = Advance::default();
         if self.stopped.is_some() || self.finished {
             return report;
@@ -197,7 +258,7 @@ impl SimRunner {
         };
         let start = clock_ms();
         while report.steps < wanted_steps {
-            if !self.step_once() {
+            if !self.step_here() {
                 break;
             }
             report.steps += 1;
@@ -217,8 +278,122 @@ impl SimRunner {
         report
     }
 
-    /// Takes one step; false when the run has stopped (blow-up) or reached its duration.
+    /// A linked run's frame: grants the stepping side the steps real time asks for (at most
+    /// half a second of real time's worth, as in the frame), and takes back what it has done.
+    fn advance_linked(&mut self, real_dt: f64, speed: Speed) -> Advance {
+        if self.stopped.is_some() || self.finished {
+            return self.receive();
+        }
+        let dt = self.sim.dt();
+        let factor = match speed {
+            Speed::Factor(f) => f,
+            Speed::AsFastAsPossible => MAX_LINKED_FACTOR,
+        };
+        self.backlog += real_dt.clamp(0.0, MAX_FRAME_DT) * factor;
+        self.backlog = self.backlog.min(MAX_FRAME_DT * factor.max(1.0));
+        let steps = (self.backlog / dt).floor() as u64;
+        self.backlog = (self.backlog - steps as f64 * dt).max(0.0);
+        let cap = (MAX_FRAME_DT * factor.max(1.0) / dt).ceil() as u64;
+        self.held = false;
+        if let Some(link) = self.link.as_mut() {
+            link.send(Command::Grant { steps, cap });
+        }
+        self.receive()
+    }
+
+    /// A frame of the paused page: a linked run's stepping side takes no more steps (a single
+    /// step granted by [`step_once`](Self::step_once) still arrives).
+    pub fn paused_frame(&mut self) {
+        if !self.held
+            && let Some(link) = self.link.as_mut()
+        {
+            link.send(Command::Hold);
+            self.held = true;
+        }
+        self.receive();
+    }
+
+    /// Takes what the stepping side has sent: the rows into the history and the spectrogram,
+    /// the tips into the trail, the last state into the drawn copy.
+    fn receive(&mut self) -> Advance {
+        let mut report = Advance::default();
+        let Some(link) = self.link.as_mut() else {
+            return report;
+        };
+        for item in link.receive() {
+            match item {
+                Ok(batch) if batch.epoch == self.epoch => self.apply(batch, &mut report),
+                Ok(_) => {}
+                Err(message) => {
+                    self.stopped = Some(message);
+                    self.held = true;
+                }
+            }
+        }
+        report.sim_seconds = report.steps as f64 * self.sim.dt();
+        report
+    }
+
+    fn apply(&mut self, batch: Batch, report: &mut Advance) {
+        report.steps += batch.steps;
+        self.steps_since_record = (self.steps_since_record + batch.steps) % self.record_stride;
+        let n = self.sample.len().max(1);
+        for row in batch.rows.chunks_exact(n) {
+            self.history.push(row);
+            self.sample.copy_from_slice(row);
+            if let Some(live) = self.spectrogram.as_mut()
+                && let Ok(true) = live.stream.push_sample(row[live.channel])
+            {
+                live.revision += 1;
+            }
+        }
+        for tip in batch.tips.chunks_exact(4) {
+            self.tips
+                .push(tip[0], glam::DVec3::new(tip[1], tip[2], tip[3]));
+        }
+        if !batch.state.is_empty() {
+            // The stepping side's state is its simulation's, of this shape: it is accepted.
+            let _ = self.sim.set_state(batch.time, &batch.state);
+        }
+        if batch.stopped.is_some() {
+            self.stopped = batch.stopped;
+        }
+        self.finished = batch.finished;
+    }
+
+    /// Sets the model's inputs (the manual multirotor's sticks), in the drawn copy and on the
+    /// stepping side.
+    pub fn set_model_inputs(&mut self, u: &[f64]) {
+        // The sticks are always in range; a refusal leaves the inputs as they were.
+        let _ = self.sim.model_mut().set_inputs(u);
+        if self.sent_inputs != u
+            && let Some(link) = self.link.as_mut()
+        {
+            link.send(Command::Inputs(u.to_vec()));
+            self.sent_inputs = u.to_vec();
+        }
+    }
+
+    /// Takes one step (in a linked run, grants one to the stepping side, which arrives with a
+    /// later frame); false when the run has stopped (blow-up) or reached its duration.
     pub fn step_once(&mut self) -> bool {
+        if self.stopped.is_some() || self.finished {
+            return false;
+        }
+        if let Some(link) = self.link.as_mut() {
+            link.send(Command::Hold);
+            link.send(Command::Grant {
+                steps: 1,
+                cap: u64::MAX,
+            });
+            self.held = true;
+            return true;
+        }
+        self.step_here()
+    }
+
+    /// Takes one step in this thread.
+    fn step_here(&mut self) -> bool {
         if self.stopped.is_some() || self.finished {
             return false;
         }
@@ -264,6 +439,12 @@ impl SimRunner {
                 .map_err(|e| e.to_string())?;
             self.sim = sim;
             self.stopped = None;
+            if let Some(link) = self.link.as_mut() {
+                link.send(Command::Continue {
+                    scenario: scenario.to_toml(),
+                    duration: scenario.run.duration,
+                });
+            }
             self.finished = self.sim.time() >= self.duration - 0.5 * self.sim.dt();
             return Ok(true);
         }
@@ -271,7 +452,8 @@ impl SimRunner {
             .spectrogram
             .as_ref()
             .and_then(|l| self.sim.channel_names().get(l.channel).cloned());
-        *self = Self::new(scenario)?;
+        let link = self.link.take();
+        *self = Self::with_link(scenario, link)?;
         if let Some(name) = channel {
             let _ = self.set_spectrogram_channel(&name);
         }
@@ -280,6 +462,11 @@ impl SimRunner {
 
     /// Back to t = 0 with empty histories (the spectrogram keeps its channel).
     pub fn reset(&mut self) {
+        if let Some(link) = self.link.as_mut() {
+            self.epoch = next_epoch();
+            link.send(Command::Reset { epoch: self.epoch });
+            self.held = true;
+        }
         self.sim.reset();
         self.stopped = None;
         self.finished = false;
@@ -440,6 +627,126 @@ mod tests {
         }
         r.reset();
         assert!(r.tip_path().len() <= 1, "a reset forgets the path");
+    }
+
+    /// A runner of `scenario` linked to a stepping side in this thread that takes every granted
+    /// step when the page receives.
+    fn linked(scenario: &Scenario) -> SimRunner {
+        set_link_factory(Some(Box::new(|| {
+            Box::new(crate::stepper::Loopback::new(1e9, Box::new(|| 0.0))) as Box<dyn Link>
+        })));
+        let r = SimRunner::new(scenario).expect("runner");
+        set_link_factory(None);
+        assert!(r.linked());
+        r
+    }
+
+    /// Everything the page shows of a run: time, state, every history row, the tip path, the
+    /// spectrogram's columns, the newest sample, stopped and finished.
+    fn assert_same_run(a: &mut SimRunner, b: &mut SimRunner, when: &str) {
+        assert_eq!(a.time(), b.time(), "{when}: time");
+        assert_eq!(
+            a.simulation().state(),
+            b.simulation().state(),
+            "{when}: state"
+        );
+        assert_eq!(a.history().len(), b.history().len(), "{when}: rows");
+        for i in 0..a.history().len() {
+            assert_eq!(a.history().row(i), b.history().row(i), "{when}: row {i}");
+        }
+        assert_eq!(a.tip_path(), b.tip_path(), "{when}: tip path");
+        assert_eq!(a.sample(), b.sample(), "{when}: sample");
+        let columns = |r: &SimRunner| r.spectrogram().map(|l| l.stream.total_columns());
+        assert_eq!(columns(a), columns(b), "{when}: spectrogram columns");
+        assert_eq!(
+            a.spectrogram()
+                .and_then(|l| l.stream.latest().map(|(t, c)| (t, c.to_vec()))),
+            b.spectrogram()
+                .and_then(|l| l.stream.latest().map(|(t, c)| (t, c.to_vec()))),
+            "{when}: newest spectrogram column"
+        );
+        assert_eq!(a.stopped(), b.stopped(), "{when}: stopped");
+        assert_eq!(a.finished(), b.finished(), "{when}: finished");
+    }
+
+    /// A run stepped beside the drawing (commands and batches through JSON, as to the worker)
+    /// records what a run stepped in the frame records, bit for bit: through frames at 1× and
+    /// 2×, a reset, a live change of the same shape and one that restarts the run.
+    #[test]
+    fn a_linked_run_records_what_a_run_in_the_frame_records() {
+        let mut s = Scenario::preset("seed-spinup").expect("preset");
+        let mut here = SimRunner::new(&s).expect("runner");
+        let mut there = linked(&s);
+        for r in [&mut here, &mut there] {
+            r.set_spectrogram_channel("acc_pt_y").expect("channel");
+        }
+        let frozen = || 0.0;
+        let frames = |r: &mut SimRunner, n: usize, factor: f64| {
+            for _ in 0..n {
+                r.advance(0.0513, Speed::Factor(factor), 8.0, &frozen);
+            }
+        };
+        frames(&mut here, 40, 1.0);
+        frames(&mut there, 40, 1.0);
+        assert!(here.time() > 2.0);
+        assert_same_run(&mut here, &mut there, "after 40 frames");
+        frames(&mut here, 10, 2.0);
+        frames(&mut there, 10, 2.0);
+        assert_same_run(&mut here, &mut there, "at 2×");
+        here.reset();
+        there.reset();
+        assert_same_run(&mut here, &mut there, "reset");
+        frames(&mut here, 12, 1.0);
+        frames(&mut there, 12, 1.0);
+        assert_same_run(&mut here, &mut there, "after the reset");
+        s.set("rotor.speed.omega_set", "30").unwrap();
+        assert!(here.rebuild(&s).unwrap() && there.rebuild(&s).unwrap());
+        frames(&mut here, 12, 1.0);
+        frames(&mut there, 12, 1.0);
+        assert_same_run(&mut here, &mut there, "a live change");
+        s.set("tail_rotor.enabled", "true").unwrap();
+        assert!(!here.rebuild(&s).unwrap() && !there.rebuild(&s).unwrap());
+        assert!(there.linked(), "a restarted run is linked too");
+        frames(&mut here, 12, 1.0);
+        frames(&mut there, 12, 1.0);
+        assert_same_run(&mut here, &mut there, "a restart");
+    }
+
+    /// A linked run that blows up stops where a run in the frame stops, with the same message
+    /// (a stiff flap spring at a step far too large), and keeps the last good state.
+    #[test]
+    fn a_linked_run_stops_as_a_run_in_the_frame_stops() {
+        let mut s = Scenario::preset("balanced").expect("preset");
+        s.set("rotor.flap.stiffness", "1e8").unwrap();
+        s.set("run.dt", "0.1").unwrap();
+        let mut here = SimRunner::new(&s).expect("runner");
+        let mut there = linked(&s);
+        for _ in 0..20 {
+            here.advance(0.5, Speed::Factor(1.0), 8.0, &|| 0.0);
+            there.advance(0.5, Speed::Factor(1.0), 8.0, &|| 0.0);
+        }
+        let stop = here.stopped().expect("the run blows up");
+        assert!(stop.contains("too large"), "{stop}");
+        assert_same_run(&mut here, &mut there, "stopped");
+        let t = there.time();
+        there.advance(0.5, Speed::Factor(1.0), 8.0, &|| 0.0);
+        assert_eq!(there.time(), t, "a stopped run stays stopped");
+    }
+
+    /// Paused, a linked run takes the one step it is granted and no more; at the fastest speed
+    /// it is granted at most 100× the frame's real time.
+    #[test]
+    fn a_linked_run_steps_once_when_paused_and_is_bounded_at_full_speed() {
+        let s = Scenario::preset("seed-spinup").expect("preset");
+        let mut r = linked(&s);
+        let dt = r.simulation().dt();
+        assert!(r.step_once());
+        r.paused_frame();
+        assert_eq!(r.time(), dt);
+        r.paused_frame();
+        assert_eq!(r.time(), dt, "paused: no more steps");
+        let a = r.advance(0.02, Speed::AsFastAsPossible, 8.0, &|| 0.0);
+        assert_eq!(a.steps, (0.02 * MAX_LINKED_FACTOR / dt).floor() as u64);
     }
 
     #[test]

@@ -57,6 +57,8 @@ pub struct PageStatus {
     pub fps: f64,
     /// The lighter drawing mode is on.
     pub light: bool,
+    /// The live run steps beside the drawing (in the page's Web Worker).
+    pub sim_worker: bool,
     /// The page has drawn slowly for a while and offers the lighter mode.
     pub slow_offer: bool,
     /// The run waits at t = 0 for its first Play.

@@ -22,8 +22,13 @@ impl WebHandle {
         }
     }
 
-    /// Starts the app on `canvas`. Rejects when no WebGPU or WebGL2 adapter can be had.
-    pub async fn start(&self, canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
+    /// Starts the app on `canvas`, its live runs stepping in `worker` (`www/sim_worker.js`)
+    /// when one is given, else in the frame. Rejects when no WebGPU or WebGL2 adapter can be had.
+    pub async fn start(
+        &self,
+        canvas: web_sys::HtmlCanvasElement,
+        worker: Option<web_sys::Worker>,
+    ) -> Result<(), JsValue> {
         let window = web_sys::window();
         let fragment = window
             .as_ref()
@@ -45,7 +50,15 @@ impl WebHandle {
             .start(
                 canvas,
                 eframe::WebOptions::default(),
-                Box::new(|cc| Ok(Box::new(RotorLabApp::new(cc, options)))),
+                Box::new(move |cc| {
+                    if let Some(worker) = worker {
+                        let link = crate::remote::WorkerLink::new(worker, cc.egui_ctx.clone());
+                        crate::runner::set_link_factory(Some(Box::new(move || {
+                            Box::new(link.clone()) as Box<dyn crate::stepper::Link>
+                        })));
+                    }
+                    Ok(Box::new(RotorLabApp::new(cc, options)))
+                }),
             )
             .await
     }

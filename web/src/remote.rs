@@ -1,0 +1,160 @@
+//! The page's live simulation in a Web Worker (wasm32 only): `www/sim_worker.js` loads this same
+//! wasm and runs a [`WorkerStepper`]; the page talks to it through a [`WorkerLink`]. Commands go
+//! as JSON text; a batch comes back as an object of its JSON summary (`meta`) and three
+//! `Float64Array`s (`rows`, `tips`, `state`) whose buffers are transferred, not copied. A failure
+//! on the worker's side (an error or a panic) comes back as `{error}` and stops the run with
+//! that message.
+
+use crate::stepper::{Batch, Command, Link, Stepper};
+use std::cell::RefCell;
+use std::collections::VecDeque;
+use std::rc::Rc;
+use wasm_bindgen::JsCast as _;
+use wasm_bindgen::prelude::*;
+
+/// The worker's side, exported to `sim_worker.js`.
+#[wasm_bindgen]
+pub struct WorkerStepper {
+    inner: Stepper,
+}
+
+/// The message of the last panic on this thread (the worker's), for `sim_worker.js` to report.
+static LAST_PANIC: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
+
+#[wasm_bindgen]
+impl WorkerStepper {
+    /// A stepper with no run yet; keeps the message of a panic for [`worker_panic_message`].
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> Self {
+        std::panic::set_hook(Box::new(|info| {
+            if let Ok(mut slot) = LAST_PANIC.lock() {
+                *slot = Some(info.to_string());
+            }
+        }));
+        Self {
+            inner: Stepper::default(),
+        }
+    }
+
+    /// Applies one command (JSON text of a [`Command`]).
+    pub fn command(&mut self, json: &str) -> Result<(), JsValue> {
+        let command: Command = serde_json::from_str(json)
+            .map_err(|e| JsValue::from_str(&format!("a bad command for the simulation: {e}")))?;
+        self.inner
+            .handle(command)
+            .map_err(|e| JsValue::from_str(&e))
+    }
+
+    /// Whether steps are owed (the worker keeps running while they are).
+    pub fn busy(&self) -> bool {
+        self.inner.busy()
+    }
+
+    /// Steps for at most `budget_ms` and returns the batch as `{meta, rows, tips, state}`, or
+    /// null when nothing happened.
+    pub fn run(&mut self, budget_ms: f64) -> JsValue {
+        let clock = || js_sys::Date::now();
+        let Some(mut batch) = self.inner.run(budget_ms, &clock) else {
+            return JsValue::NULL;
+        };
+        let rows = js_sys::Float64Array::from(&batch.rows[..]);
+        let tips = js_sys::Float64Array::from(&batch.tips[..]);
+        let state = js_sys::Float64Array::from(&batch.state[..]);
+        batch.rows = Vec::new();
+        batch.tips = Vec::new();
+        batch.state = Vec::new();
+        let out = js_sys::Object::new();
+        let meta = serde_json::to_string(&batch).unwrap_or_default();
+        let _ = js_sys::Reflect::set(&out, &"meta".into(), &meta.into());
+        let _ = js_sys::Reflect::set(&out, &"rows".into(), &rows);
+        let _ = js_sys::Reflect::set(&out, &"tips".into(), &tips);
+        let _ = js_sys::Reflect::set(&out, &"state".into(), &state);
+        out.into()
+    }
+}
+
+impl Default for WorkerStepper {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// The message of a panic in the worker, if one happened.
+#[wasm_bindgen]
+pub fn worker_panic_message() -> Option<String> {
+    LAST_PANIC.lock().ok().and_then(|slot| slot.clone())
+}
+
+/// What the page's side of the worker shares with its message handler.
+struct Shared {
+    worker: web_sys::Worker,
+    inbox: RefCell<VecDeque<Result<Batch, String>>>,
+}
+
+/// The page's link to the simulation worker; clones share the one worker.
+#[derive(Clone)]
+pub struct WorkerLink {
+    shared: Rc<Shared>,
+}
+
+impl WorkerLink {
+    /// Listens to `worker`, asking `ctx` for a frame whenever a batch arrives (a paused page
+    /// draws a granted single step).
+    pub fn new(worker: web_sys::Worker, ctx: egui::Context) -> Self {
+        let shared = Rc::new(Shared {
+            worker,
+            inbox: RefCell::new(VecDeque::new()),
+        });
+        let weak = Rc::downgrade(&shared);
+        let on_message = Closure::<dyn FnMut(web_sys::MessageEvent)>::new(
+            move |event: web_sys::MessageEvent| {
+                let Some(shared) = weak.upgrade() else {
+                    return;
+                };
+                shared.inbox.borrow_mut().push_back(decode(&event.data()));
+                ctx.request_repaint();
+            },
+        );
+        shared
+            .worker
+            .set_onmessage(Some(on_message.as_ref().unchecked_ref()));
+        // The handler lives as long as the page.
+        on_message.forget();
+        Self { shared }
+    }
+}
+
+/// A worker message as a batch, or the worker's error.
+fn decode(data: &JsValue) -> Result<Batch, String> {
+    let get = |key: &str| js_sys::Reflect::get(data, &key.into()).unwrap_or(JsValue::UNDEFINED);
+    if let Some(error) = get("error").as_string() {
+        return Err(error);
+    }
+    let meta = get("meta")
+        .as_string()
+        .ok_or_else(|| "the simulation worker sent a message without a batch".to_owned())?;
+    let mut batch: Batch = serde_json::from_str(&meta)
+        .map_err(|e| format!("the simulation worker sent a bad batch: {e}"))?;
+    let floats = |key: &str| {
+        get(key)
+            .dyn_into::<js_sys::Float64Array>()
+            .map(|a| a.to_vec())
+            .unwrap_or_default()
+    };
+    batch.rows = floats("rows");
+    batch.tips = floats("tips");
+    batch.state = floats("state");
+    Ok(batch)
+}
+
+impl Link for WorkerLink {
+    fn send(&mut self, command: Command) {
+        if let Ok(json) = serde_json::to_string(&command) {
+            let _ = self.shared.worker.post_message(&JsValue::from_str(&json));
+        }
+    }
+
+    fn receive(&mut self) -> Vec<Result<Batch, String>> {
+        self.shared.inbox.borrow_mut().drain(..).collect()
+    }
+}
