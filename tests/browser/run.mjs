@@ -426,6 +426,23 @@ async function testLessons(base, figures) {
         await page.close();
       }
     }
+    // Step, paused: the simulation's worker takes the one step granted (1 ms), and no more.
+    {
+      const { page } = await openLesson(context, base, "lesson=spinup", undefined, { start: false });
+      try {
+        await page.waitForTimeout(1500);
+        await clickWidget(page, "step");
+        const one = await waitFor(page, "one step", (s) => s.sim_time > 0, 10_000);
+        await clickWidget(page, "step");
+        const two = await waitFor(page, "a second step", (s) => s.sim_time > one.sim_time, 10_000);
+        await page.waitForTimeout(1500);
+        const later = await status(page);
+        check(one.paused && Math.abs(one.sim_time - 0.001) < 1e-9 && Math.abs(two.sim_time - 0.002) < 1e-9 && later.sim_time === two.sim_time && later.sim_worker,
+          `spinup: Step advances one 1 ms step at a time in the worker, paused (t = ${one.sim_time}, ${two.sim_time}, then ${later.sim_time} s)`);
+      } finally {
+        await page.close();
+      }
+    }
     // At 10× and as fast as possible: the real-time factor the page reaches on this machine
     // (a run long enough not to finish while it is measured), in vacuum and with the rotors in air
     // (the seed helicopter with blade-element aerodynamics, and the five-blade rotor's lesson),

@@ -444,6 +444,8 @@ impl SimRunner {
                     scenario: scenario.to_toml(),
                     duration: scenario.run.duration,
                 });
+                // The stepping side's new model has the scenario's inputs: send the sticks again.
+                self.sent_inputs.clear();
             }
             self.finished = self.sim.time() >= self.duration - 0.5 * self.sim.dt();
             return Ok(true);
@@ -466,6 +468,7 @@ impl SimRunner {
             self.epoch = next_epoch();
             link.send(Command::Reset { epoch: self.epoch });
             self.held = true;
+            self.sent_inputs.clear();
         }
         self.sim.reset();
         self.stopped = None;
