@@ -1,9 +1,10 @@
 // The page's live simulation, beside the drawing: this worker loads the same wasm as the page
 // and runs its WorkerStepper (web/src/remote.rs). The page sends commands (JSON text: start,
-// continue, reset, grant steps, hold, inputs); the worker takes the granted steps in slices of
-// a few milliseconds, yielding between slices so that new commands are heard, and posts back
-// each slice's batch with its float arrays transferred. An error or a panic is posted as
-// {error} and ends the worker's part; the page shows it.
+// continue, reset, grant steps, rewind to the state shown on a pause, inputs); the worker takes
+// the granted steps in slices of a few milliseconds, yielding between slices so that new
+// commands are heard, and posts back each slice's batch with its float arrays transferred. An
+// error or a panic is posted as {error} and ends the worker's part; the page shows it. Code
+// that does not load is posted as {unavailable}: the page then steps its runs itself.
 import init, { WorkerStepper, worker_panic_message } from "./pkg/rotorlab_web.js";
 
 const SLICE_MS = 8;
@@ -56,6 +57,6 @@ init().then(
   },
   (err) => {
     failed = true;
-    postMessage({ error: `The simulation could not start: its code did not load (${err}).` });
+    postMessage({ unavailable: `its worker's code did not load (${err})` });
   },
 );

@@ -3,10 +3,11 @@
 //! as JSON text; a batch comes back as an object of its JSON summary (`meta`) and three
 //! `Float64Array`s (`rows`, `tips`, `state`) whose buffers are transferred, not copied. A failure
 //! on the worker's side (an error or a panic) comes back as `{error}` and stops the run with
-//! that message.
+//! that message; a worker whose code did not load says `{unavailable}` (or fires its `error`
+//! event before any batch), and the page then steps its runs itself.
 
-use crate::stepper::{Batch, Command, Link, Stepper};
-use std::cell::RefCell;
+use crate::stepper::{Batch, Command, Link, LinkError, Stepper};
+use std::cell::{Cell, RefCell};
 use std::collections::VecDeque;
 use std::rc::Rc;
 use wasm_bindgen::JsCast as _;
@@ -88,7 +89,11 @@ pub fn worker_panic_message() -> Option<String> {
 /// What the page's side of the worker shares with its message handler.
 struct Shared {
     worker: web_sys::Worker,
-    inbox: RefCell<VecDeque<Result<Batch, String>>>,
+    inbox: RefCell<VecDeque<Result<Batch, LinkError>>>,
+    /// The worker could not start: new runs step in the page.
+    unavailable: Cell<bool>,
+    /// A batch has arrived (the worker runs).
+    running: Cell<bool>,
 }
 
 /// The page's link to the simulation worker; clones share the one worker.
@@ -104,37 +109,80 @@ impl WorkerLink {
         let shared = Rc::new(Shared {
             worker,
             inbox: RefCell::new(VecDeque::new()),
+            unavailable: Cell::new(false),
+            running: Cell::new(false),
         });
         let weak = Rc::downgrade(&shared);
+        let repaint = ctx.clone();
         let on_message = Closure::<dyn FnMut(web_sys::MessageEvent)>::new(
             move |event: web_sys::MessageEvent| {
-                let Some(shared) = weak.upgrade() else {
-                    return;
-                };
-                shared.inbox.borrow_mut().push_back(decode(&event.data()));
-                ctx.request_repaint();
+                if let Some(shared) = weak.upgrade() {
+                    shared.take(decode(&event.data()));
+                    repaint.request_repaint();
+                }
             },
         );
+        let weak = Rc::downgrade(&shared);
+        // The worker's script did not load or threw outside a command (no message of its own).
+        let on_error =
+            Closure::<dyn FnMut(web_sys::ErrorEvent)>::new(move |event: web_sys::ErrorEvent| {
+                if let Some(shared) = weak.upgrade() {
+                    let what = format!("the simulation worker failed: {}", event.message());
+                    shared.take(if shared.running.get() {
+                        Err(LinkError::Failed(format!(
+                            "The simulation stopped with an internal error: {what}"
+                        )))
+                    } else {
+                        Err(LinkError::Unavailable(what))
+                    });
+                    ctx.request_repaint();
+                }
+            });
         shared
             .worker
             .set_onmessage(Some(on_message.as_ref().unchecked_ref()));
-        // The handler lives as long as the page.
+        shared
+            .worker
+            .set_onerror(Some(on_error.as_ref().unchecked_ref()));
+        // The handlers live as long as the page.
         on_message.forget();
+        on_error.forget();
         Self { shared }
+    }
+
+    /// Whether the worker could not start (new runs then step in the page).
+    pub fn unavailable(&self) -> bool {
+        self.shared.unavailable.get()
+    }
+}
+
+impl Shared {
+    /// Queues what the worker sent, noting whether it runs or could not start.
+    fn take(&self, item: Result<Batch, LinkError>) {
+        match &item {
+            Ok(_) => self.running.set(true),
+            Err(LinkError::Unavailable(_)) => self.unavailable.set(true),
+            Err(LinkError::Failed(_)) => {}
+        }
+        self.inbox.borrow_mut().push_back(item);
     }
 }
 
 /// A worker message as a batch, or the worker's error.
-fn decode(data: &JsValue) -> Result<Batch, String> {
+fn decode(data: &JsValue) -> Result<Batch, LinkError> {
     let get = |key: &str| js_sys::Reflect::get(data, &key.into()).unwrap_or(JsValue::UNDEFINED);
-    if let Some(error) = get("error").as_string() {
-        return Err(error);
+    if let Some(why) = get("unavailable").as_string() {
+        return Err(LinkError::Unavailable(why));
     }
+    if let Some(error) = get("error").as_string() {
+        return Err(LinkError::Failed(error));
+    }
+    let bad = |what: String| LinkError::Failed(format!("The simulation stopped: {what}"));
     let meta = get("meta")
         .as_string()
-        .ok_or_else(|| "the simulation worker sent a message without a batch".to_owned())?;
+        .ok_or_else(|| bad("its worker sent a message without a batch".to_owned()))?;
     let mut batch: Batch = serde_json::from_str(&meta)
-        .map_err(|e| format!("the simulation worker sent a bad batch: {e}"))?;
+        .map_err(|e| bad(format!("its worker sent a bad batch ({e})")))?;
     let floats = |key: &str| {
         get(key)
             .dyn_into::<js_sys::Float64Array>()
@@ -154,7 +202,7 @@ impl Link for WorkerLink {
         }
     }
 
-    fn receive(&mut self) -> Vec<Result<Batch, String>> {
+    fn receive(&mut self) -> Vec<Result<Batch, LinkError>> {
         self.shared.inbox.borrow_mut().drain(..).collect()
     }
 }

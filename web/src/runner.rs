@@ -6,7 +6,7 @@
 //! run with the core's message and keeps the last good state on screen.
 
 use crate::history::History;
-use crate::stepper::{Batch, Command, Link};
+use crate::stepper::{Batch, Command, Link, LinkError};
 use rotorlab::models::Linearizable as _;
 use rotorlab::models::helicopter::Simulation;
 use rotorlab::scenario::Scenario;
@@ -69,8 +69,8 @@ thread_local! {
     static LINK_FACTORY: RefCell<Option<LinkFactory>> = const { RefCell::new(None) };
 }
 
-/// Makes a [`Link`] for a new run.
-pub type LinkFactory = Box<dyn Fn() -> Box<dyn Link>>;
+/// Makes a [`Link`] for a new run (none once the stepping side is known to be unavailable).
+pub type LinkFactory = Box<dyn Fn() -> Option<Box<dyn Link>>>;
 
 /// Installs (or with `None` removes) the factory of links for the runs created after it on this
 /// thread: the page installs its worker's.
@@ -159,7 +159,7 @@ impl SimRunner {
     /// Builds the simulation of `scenario` at t = 0 (stepped beside the drawing when a link
     /// factory is installed).
     pub fn new(scenario: &Scenario) -> Result<Self, String> {
-        let link = LINK_FACTORY.with(|f| f.borrow().as_ref().map(|make| make()));
+        let link = LINK_FACTORY.with(|f| f.borrow().as_ref().and_then(|make| make()));
         Self::with_link(scenario, link)
     }
 
@@ -304,13 +304,26 @@ impl SimRunner {
     /// A frame of the paused page: a linked run's stepping side takes no more steps (a single
     /// step granted by [`step_once`](Self::step_once) still arrives).
     pub fn paused_frame(&mut self) {
-        if !self.held
-            && let Some(link) = self.link.as_mut()
-        {
-            link.send(Command::Hold);
-            self.held = true;
-        }
+        self.hold();
         self.receive();
+    }
+
+    /// Stops a linked run's stepping side where the page is: it goes back to the state shown,
+    /// and the batches it sent beyond it are dropped, so a pause stops the clock at once.
+    fn hold(&mut self) {
+        if self.held {
+            return;
+        }
+        if let Some(link) = self.link.as_mut() {
+            self.epoch = next_epoch();
+            link.send(Command::Rewind {
+                epoch: self.epoch,
+                time: self.sim.time(),
+                state: self.sim.state().to_vec(),
+                steps_since_record: self.steps_since_record,
+            });
+        }
+        self.held = true;
     }
 
     /// Takes what the stepping side has sent: the rows into the history and the spectrogram,
@@ -324,9 +337,15 @@ impl SimRunner {
             match item {
                 Ok(batch) if batch.epoch == self.epoch => self.apply(batch, &mut report),
                 Ok(_) => {}
-                Err(message) => {
+                Err(LinkError::Failed(message)) => {
                     self.stopped = Some(message);
                     self.held = true;
+                }
+                Err(LinkError::Unavailable(why)) => {
+                    // The run goes on here, from the last state the stepping side sent.
+                    log::warn!("RotorLab steps its simulation in the page: {why}");
+                    self.link = None;
+                    break;
                 }
             }
         }
@@ -380,13 +399,14 @@ impl SimRunner {
         if self.stopped.is_some() || self.finished {
             return false;
         }
-        if let Some(link) = self.link.as_mut() {
-            link.send(Command::Hold);
-            link.send(Command::Grant {
-                steps: 1,
-                cap: u64::MAX,
-            });
-            self.held = true;
+        if self.link.is_some() {
+            self.hold();
+            if let Some(link) = self.link.as_mut() {
+                link.send(Command::Grant {
+                    steps: 1,
+                    cap: u64::MAX,
+                });
+            }
             return true;
         }
         self.step_here()
@@ -636,7 +656,7 @@ mod tests {
     /// step when the page receives.
     fn linked(scenario: &Scenario) -> SimRunner {
         set_link_factory(Some(Box::new(|| {
-            Box::new(crate::stepper::Loopback::new(1e9, Box::new(|| 0.0))) as Box<dyn Link>
+            Some(Box::new(crate::stepper::Loopback::new(1e9, Box::new(|| 0.0))) as Box<dyn Link>)
         })));
         let r = SimRunner::new(scenario).expect("runner");
         set_link_factory(None);
@@ -693,6 +713,13 @@ mod tests {
         frames(&mut there, 40, 1.0);
         assert!(here.time() > 2.0);
         assert_same_run(&mut here, &mut there, "after 40 frames");
+        // A pause sends the stepping side back to the state shown (here the same one, through
+        // JSON): it goes on bit for bit.
+        for r in [&mut here, &mut there] {
+            r.paused_frame();
+            r.paused_frame();
+        }
+        assert_same_run(&mut here, &mut there, "paused");
         frames(&mut here, 10, 2.0);
         frames(&mut there, 10, 2.0);
         assert_same_run(&mut here, &mut there, "at 2×");
@@ -734,6 +761,94 @@ mod tests {
         let t = there.time();
         there.advance(0.5, Speed::Factor(1.0), 8.0, &|| 0.0);
         assert_eq!(there.time(), t, "a stopped run stays stopped");
+    }
+
+    /// A stepping side whose batches arrive one receive late, as the worker's do while it runs
+    /// ahead of the page.
+    struct Late {
+        inner: crate::stepper::Loopback,
+        in_flight: Vec<Result<Batch, LinkError>>,
+    }
+
+    impl Link for Late {
+        fn send(&mut self, command: Command) {
+            self.inner.send(command);
+        }
+        fn receive(&mut self) -> Vec<Result<Batch, LinkError>> {
+            let fresh = self.inner.receive();
+            std::mem::replace(&mut self.in_flight, fresh)
+        }
+    }
+
+    /// With batches still in flight, a pause stops the clock at the time shown (the late ones
+    /// are dropped and the stepping side goes back to the state shown), and the run goes on
+    /// from there on the trajectory of a run stepped in the frame: every row the same.
+    #[test]
+    fn a_pause_stops_a_linked_run_at_the_time_shown() {
+        let s = Scenario::preset("seed-spinup").expect("preset");
+        let mut here = SimRunner::new(&s).expect("runner");
+        set_link_factory(Some(Box::new(|| {
+            Some(Box::new(Late {
+                inner: crate::stepper::Loopback::new(1e9, Box::new(|| 0.0)),
+                in_flight: Vec::new(),
+            }) as Box<dyn Link>)
+        })));
+        let mut there = SimRunner::new(&s).expect("runner");
+        set_link_factory(None);
+        for _ in 0..60 {
+            here.advance(0.05, Speed::Factor(1.0), 8.0, &|| 0.0);
+        }
+        for _ in 0..10 {
+            there.advance(0.05, Speed::Factor(1.0), 8.0, &|| 0.0);
+        }
+        let shown = there.time();
+        assert!(
+            (shown - 0.45).abs() < 1e-9,
+            "one frame in flight: t = {shown}"
+        );
+        for _ in 0..5 {
+            there.paused_frame();
+            assert_eq!(there.time(), shown, "paused");
+        }
+        for _ in 0..20 {
+            there.advance(0.05, Speed::Factor(1.0), 8.0, &|| 0.0);
+        }
+        assert!(there.time() > shown + 0.9);
+        let rows = there.history().len();
+        assert!(rows < here.history().len());
+        for i in 0..rows {
+            assert_eq!(there.history().row(i), here.history().row(i), "row {i}");
+        }
+    }
+
+    /// A stepping side that could not start (its code did not load).
+    struct NeverStarts;
+
+    impl Link for NeverStarts {
+        fn send(&mut self, _: Command) {}
+        fn receive(&mut self) -> Vec<Result<Batch, LinkError>> {
+            vec![Err(LinkError::Unavailable("no worker here".into()))]
+        }
+    }
+
+    /// When the stepping side cannot start, the run steps in the frame instead, without a stop.
+    #[test]
+    fn a_run_whose_stepping_side_cannot_start_steps_in_the_frame() {
+        let s = Scenario::preset("seed-spinup").expect("preset");
+        set_link_factory(Some(Box::new(|| {
+            Some(Box::new(NeverStarts) as Box<dyn Link>)
+        })));
+        let mut r = SimRunner::new(&s).expect("runner");
+        set_link_factory(None);
+        assert!(r.linked());
+        for _ in 0..20 {
+            r.advance(0.05, Speed::Factor(1.0), 8.0, &|| 0.0);
+        }
+        assert!(!r.linked());
+        assert_eq!(r.stopped(), None);
+        // The first frame's grant went to the side that never started: 19 frames of 50 ms.
+        assert!((r.time() - 0.95).abs() < 1e-9, "t = {}", r.time());
+        assert_eq!(r.history().len(), 1 + 950 / 5);
     }
 
     /// Paused, a linked run takes the one step it is granted and no more; at the fastest speed

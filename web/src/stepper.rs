@@ -48,8 +48,18 @@ pub enum Command {
         /// does not leap ahead later.
         cap: u64,
     },
-    /// No more steps until the next grant (the page paused).
-    Hold,
+    /// No more steps until the next grant, and back to the state the page shows (the page
+    /// paused: the steps taken beyond it were not shown and are dropped).
+    Rewind {
+        /// The run's new number (batches sent before this one are dropped).
+        epoch: u64,
+        /// Simulated time the page shows, s.
+        time: f64,
+        /// State the page shows.
+        state: Vec<f64>,
+        /// Steps since the last history row at that state.
+        steps_since_record: u64,
+    },
     /// The model's inputs (the manual multirotor's sticks).
     Inputs(Vec<f64>),
 }
@@ -135,7 +145,25 @@ impl Stepper {
             Command::Grant { steps, cap } => {
                 self.owed = self.owed.saturating_add(steps).min(cap);
             }
-            Command::Hold => self.owed = 0,
+            Command::Rewind {
+                epoch,
+                time,
+                state,
+                steps_since_record,
+            } => {
+                if let Some(sim) = self.sim.as_mut() {
+                    sim.set_state(time, &state).map_err(|e| e.to_string())?;
+                    self.finished = sim.time() >= self.duration - 0.5 * sim.dt();
+                }
+                self.epoch = epoch;
+                self.owed = 0;
+                self.steps_since_record = steps_since_record;
+                self.stopped = None;
+                self.batch = Batch {
+                    epoch,
+                    ..Batch::default()
+                };
+            }
             Command::Inputs(u) => {
                 if let Some(sim) = self.sim.as_mut() {
                     // The sticks are always in range; a refusal leaves the inputs as they were.
@@ -229,13 +257,22 @@ impl Stepper {
     }
 }
 
+/// Why a stepping side sends no more batches.
+#[derive(Clone, Debug, PartialEq)]
+pub enum LinkError {
+    /// It could not start (its code did not load): the page steps the run itself instead.
+    Unavailable(String),
+    /// It failed during the run (an error or a panic), in words: the run stops with it.
+    Failed(String),
+}
+
 /// The page's end of a stepping side: commands out, batches (or the stepping side's failure)
 /// in, never blocking.
 pub trait Link {
     /// Sends one command.
     fn send(&mut self, command: Command);
     /// The batches that have arrived since the last call, oldest first.
-    fn receive(&mut self) -> Vec<Result<Batch, String>>;
+    fn receive(&mut self) -> Vec<Result<Batch, LinkError>>;
 }
 
 /// A stepping side in the same thread, run when the page receives: the tests' stand-in for the
@@ -268,11 +305,15 @@ impl Link for Loopback {
         }
     }
 
-    fn receive(&mut self) -> Vec<Result<Batch, String>> {
+    fn receive(&mut self) -> Vec<Result<Batch, LinkError>> {
         self.stepper
             .run(self.budget_ms, self.clock_ms.as_ref())
             .into_iter()
-            .map(Ok)
+            .map(|batch| {
+                // Through JSON, as the page gets the worker's summary.
+                let json = serde_json::to_string(&batch).expect("batches serialize");
+                Ok(serde_json::from_str(&json).expect("batches parse"))
+            })
             .collect()
     }
 }

@@ -54,7 +54,8 @@ impl WebHandle {
                     if let Some(worker) = worker {
                         let link = crate::remote::WorkerLink::new(worker, cc.egui_ctx.clone());
                         crate::runner::set_link_factory(Some(Box::new(move || {
-                            Box::new(link.clone()) as Box<dyn crate::stepper::Link>
+                            (!link.unavailable())
+                                .then(|| Box::new(link.clone()) as Box<dyn crate::stepper::Link>)
                         })));
                     }
                     Ok(Box::new(RotorLabApp::new(cc, options)))
