@@ -46,6 +46,7 @@ function run() {
 }
 
 onmessage = (event) => {
+  if (failed) return;
   inbox.push(event.data);
   schedule();
 };

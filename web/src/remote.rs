@@ -54,7 +54,7 @@ impl WorkerStepper {
     /// Steps for at most `budget_ms` and returns the batch as `{meta, rows, tips, state}`, or
     /// null when nothing happened.
     pub fn run(&mut self, budget_ms: f64) -> JsValue {
-        let clock = || js_sys::Date::now();
+        let clock = now_ms;
         let Some(mut batch) = self.inner.run(budget_ms, &clock) else {
             return JsValue::NULL;
         };
@@ -80,6 +80,20 @@ impl Default for WorkerStepper {
     }
 }
 
+/// The worker's clock, ms: `performance.now()` of its global scope (finer than `Date.now()`'s
+/// whole milliseconds for an 8 ms slice), else `Date.now()`.
+fn now_ms() -> f64 {
+    let global = js_sys::global();
+    js_sys::Reflect::get(&global, &"performance".into())
+        .ok()
+        .and_then(|p| {
+            let now = js_sys::Reflect::get(&p, &"now".into()).ok()?;
+            let now: js_sys::Function = now.dyn_into().ok()?;
+            now.call0(&p).ok()?.as_f64()
+        })
+        .unwrap_or_else(js_sys::Date::now)
+}
+
 /// The message of a panic in the worker, if one happened.
 #[wasm_bindgen]
 pub fn worker_panic_message() -> Option<String> {
@@ -90,7 +104,7 @@ pub fn worker_panic_message() -> Option<String> {
 struct Shared {
     worker: web_sys::Worker,
     inbox: RefCell<VecDeque<Result<Batch, LinkError>>>,
-    /// The worker could not start: new runs step in the page.
+    /// The worker could not start, or failed: new runs step in the page.
     unavailable: Cell<bool>,
     /// A batch has arrived (the worker runs).
     running: Cell<bool>,
@@ -124,20 +138,24 @@ impl WorkerLink {
         );
         let weak = Rc::downgrade(&shared);
         // The worker's script did not load or threw outside a command (no message of its own).
-        let on_error =
-            Closure::<dyn FnMut(web_sys::ErrorEvent)>::new(move |event: web_sys::ErrorEvent| {
-                if let Some(shared) = weak.upgrade() {
-                    let what = format!("the simulation worker failed: {}", event.message());
-                    shared.take(if shared.running.get() {
-                        Err(LinkError::Failed(format!(
-                            "The simulation stopped with an internal error: {what}"
-                        )))
-                    } else {
-                        Err(LinkError::Unavailable(what))
-                    });
-                    ctx.request_repaint();
-                }
-            });
+        let on_error = Closure::<dyn FnMut(web_sys::Event)>::new(move |event: web_sys::Event| {
+            if let Some(shared) = weak.upgrade() {
+                // A script that did not load fires a plain Event, an uncaught error an
+                // ErrorEvent with its message.
+                let what = match event.dyn_ref::<web_sys::ErrorEvent>() {
+                    Some(e) => format!("the simulation worker failed: {}", e.message()),
+                    None => "the simulation worker's script did not load".to_owned(),
+                };
+                shared.take(if shared.running.get() {
+                    Err(LinkError::Failed(format!(
+                        "The simulation stopped with an internal error: {what}"
+                    )))
+                } else {
+                    Err(LinkError::Unavailable(what))
+                });
+                ctx.request_repaint();
+            }
+        });
         shared
             .worker
             .set_onmessage(Some(on_message.as_ref().unchecked_ref()));
@@ -150,7 +168,7 @@ impl WorkerLink {
         Self { shared }
     }
 
-    /// Whether the worker could not start (new runs then step in the page).
+    /// Whether the worker could not start or has failed (new runs then step in the page).
     pub fn unavailable(&self) -> bool {
         self.shared.unavailable.get()
     }
@@ -161,8 +179,7 @@ impl Shared {
     fn take(&self, item: Result<Batch, LinkError>) {
         match &item {
             Ok(_) => self.running.set(true),
-            Err(LinkError::Unavailable(_)) => self.unavailable.set(true),
-            Err(LinkError::Failed(_)) => {}
+            Err(_) => self.unavailable.set(true),
         }
         self.inbox.borrow_mut().push_back(item);
     }

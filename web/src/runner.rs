@@ -338,8 +338,13 @@ impl SimRunner {
                 Ok(batch) if batch.epoch == self.epoch => self.apply(batch, &mut report),
                 Ok(_) => {}
                 Err(LinkError::Failed(message)) => {
+                    // The stepping side is gone: the run stops with its message, and a reset or a
+                    // change goes on here, in the frame.
+                    log::warn!("RotorLab steps its simulation in the page from now on: {message}");
                     self.stopped = Some(message);
+                    self.link = None;
                     self.held = true;
+                    break;
                 }
                 Err(LinkError::Unavailable(why)) => {
                     // The run goes on here, from the last state the stepping side sent.
@@ -356,8 +361,8 @@ impl SimRunner {
     fn apply(&mut self, batch: Batch, report: &mut Advance) {
         report.steps += batch.steps;
         self.steps_since_record = (self.steps_since_record + batch.steps) % self.record_stride;
-        let n = self.sample.len().max(1);
-        for row in batch.rows.chunks_exact(n) {
+        let n = self.sample.len();
+        for row in batch.rows.chunks_exact(n.max(1)).filter(|_| n > 0) {
             self.history.push(row);
             self.sample.copy_from_slice(row);
             if let Some(live) = self.spectrogram.as_mut()
@@ -460,11 +465,18 @@ impl SimRunner {
             self.sim = sim;
             self.stopped = None;
             if let Some(link) = self.link.as_mut() {
+                // From the state shown, as in the frame; batches of the old model are dropped.
+                self.epoch = next_epoch();
                 link.send(Command::Continue {
                     scenario: scenario.to_toml(),
                     duration: scenario.run.duration,
+                    epoch: self.epoch,
+                    time: self.sim.time(),
+                    state: self.sim.state().to_vec(),
+                    steps_since_record: self.steps_since_record,
                 });
-                // The stepping side's new model has the scenario's inputs: send the sticks again.
+                // The stepping side's new model has the scenario's inputs: the next frame sends
+                // the sticks again, before it grants a step.
                 self.sent_inputs.clear();
             }
             self.finished = self.sim.time() >= self.duration - 0.5 * self.sim.dt();
@@ -780,6 +792,19 @@ mod tests {
         }
     }
 
+    /// A runner of `scenario` linked to a [`Late`] stepping side.
+    fn late_linked(scenario: &Scenario) -> SimRunner {
+        set_link_factory(Some(Box::new(|| {
+            Some(Box::new(Late {
+                inner: crate::stepper::Loopback::new(1e9, Box::new(|| 0.0)),
+                in_flight: Vec::new(),
+            }) as Box<dyn Link>)
+        })));
+        let r = SimRunner::new(scenario).expect("runner");
+        set_link_factory(None);
+        r
+    }
+
     /// With batches still in flight, a pause stops the clock at the time shown (the late ones
     /// are dropped and the stepping side goes back to the state shown), and the run goes on
     /// from there on the trajectory of a run stepped in the frame: every row the same.
@@ -787,14 +812,7 @@ mod tests {
     fn a_pause_stops_a_linked_run_at_the_time_shown() {
         let s = Scenario::preset("seed-spinup").expect("preset");
         let mut here = SimRunner::new(&s).expect("runner");
-        set_link_factory(Some(Box::new(|| {
-            Some(Box::new(Late {
-                inner: crate::stepper::Loopback::new(1e9, Box::new(|| 0.0)),
-                in_flight: Vec::new(),
-            }) as Box<dyn Link>)
-        })));
-        let mut there = SimRunner::new(&s).expect("runner");
-        set_link_factory(None);
+        let mut there = late_linked(&s);
         for _ in 0..60 {
             here.advance(0.05, Speed::Factor(1.0), 8.0, &|| 0.0);
         }
@@ -816,6 +834,38 @@ mod tests {
         assert!(there.time() > shown + 0.9);
         let rows = there.history().len();
         assert!(rows < here.history().len());
+        for i in 0..rows {
+            assert_eq!(there.history().row(i), here.history().row(i), "row {i}");
+        }
+    }
+
+    /// A live change with batches in flight takes effect at the time shown, as in the frame:
+    /// the late batches of the old model are dropped, and every row is the frame-stepped run's
+    /// with the same change at the same time.
+    #[test]
+    fn a_live_change_of_a_linked_run_takes_effect_at_the_time_shown() {
+        let mut s = Scenario::preset("seed-spinup").expect("preset");
+        let mut there = late_linked(&s);
+        let mut here = SimRunner::new(&s).expect("runner");
+        let frame = |r: &mut SimRunner| {
+            r.advance(0.05, Speed::Factor(1.0), 8.0, &|| 0.0);
+        };
+        for _ in 0..10 {
+            frame(&mut there);
+        }
+        // One frame is in flight: the page shows 9 frames.
+        for _ in 0..9 {
+            frame(&mut here);
+        }
+        assert_eq!(there.time(), here.time());
+        s.set("rotor.speed.omega_set", "30").unwrap();
+        assert!(there.rebuild(&s).unwrap() && here.rebuild(&s).unwrap());
+        for _ in 0..20 {
+            frame(&mut there);
+            frame(&mut here);
+        }
+        let rows = there.history().len();
+        assert!(rows > 200 && rows < here.history().len());
         for i in 0..rows {
             assert_eq!(there.history().row(i), here.history().row(i), "row {i}");
         }

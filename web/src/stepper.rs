@@ -27,13 +27,21 @@ pub enum Command {
         /// End of the run, s.
         duration: f64,
     },
-    /// The same run goes on with a changed scenario of the same state shape, from the stepping
-    /// side's current time and state.
+    /// The same run goes on with a changed scenario of the same state shape, from the state the
+    /// page shows (the steps taken beyond it were not shown and are dropped), numbered anew.
     Continue {
         /// The changed scenario, as TOML.
         scenario: String,
         /// End of the run, s.
         duration: f64,
+        /// The run's new number (batches sent before this one are dropped).
+        epoch: u64,
+        /// Simulated time the page shows, s.
+        time: f64,
+        /// State the page shows.
+        state: Vec<f64>,
+        /// Steps since the last history row at that state.
+        steps_since_record: u64,
     },
     /// Back to t = 0 with the same model.
     Reset {
@@ -122,18 +130,18 @@ impl Stepper {
                 self.duration = duration;
                 self.restart();
             }
-            Command::Continue { scenario, duration } => {
+            Command::Continue {
+                scenario,
+                duration,
+                epoch,
+                time,
+                state,
+                steps_since_record,
+            } => {
                 let s = Scenario::from_toml(&scenario).map_err(|e| e.to_string())?;
-                let mut sim = Simulation::new(&s).map_err(|e| e.to_string())?;
-                if let Some(old) = &self.sim {
-                    sim.set_state(old.time(), old.state())
-                        .map_err(|e| e.to_string())?;
-                }
+                self.sim = Some(Simulation::new(&s).map_err(|e| e.to_string())?);
                 self.duration = duration;
-                self.stopped = None;
-                self.finished = sim.time() >= duration - 0.5 * sim.dt();
-                self.sim = Some(sim);
-                self.news = true;
+                self.go_back(epoch, time, &state, steps_since_record)?;
             }
             Command::Reset { epoch } => {
                 if let Some(sim) = self.sim.as_mut() {
@@ -150,20 +158,7 @@ impl Stepper {
                 time,
                 state,
                 steps_since_record,
-            } => {
-                if let Some(sim) = self.sim.as_mut() {
-                    sim.set_state(time, &state).map_err(|e| e.to_string())?;
-                    self.finished = sim.time() >= self.duration - 0.5 * sim.dt();
-                }
-                self.epoch = epoch;
-                self.owed = 0;
-                self.steps_since_record = steps_since_record;
-                self.stopped = None;
-                self.batch = Batch {
-                    epoch,
-                    ..Batch::default()
-                };
-            }
+            } => self.go_back(epoch, time, &state, steps_since_record)?,
             Command::Inputs(u) => {
                 if let Some(sim) = self.sim.as_mut() {
                     // The sticks are always in range; a refusal leaves the inputs as they were.
@@ -171,6 +166,30 @@ impl Stepper {
                 }
             }
         }
+        Ok(())
+    }
+
+    /// Back to the state the page shows (`time`, `state`, `steps_since_record` since its last
+    /// row), as run `epoch`: nothing owed, nothing recorded since.
+    fn go_back(
+        &mut self,
+        epoch: u64,
+        time: f64,
+        state: &[f64],
+        steps_since_record: u64,
+    ) -> Result<(), String> {
+        if let Some(sim) = self.sim.as_mut() {
+            sim.set_state(time, state).map_err(|e| e.to_string())?;
+            self.finished = sim.time() >= self.duration - 0.5 * sim.dt();
+        }
+        self.epoch = epoch;
+        self.owed = 0;
+        self.steps_since_record = steps_since_record;
+        self.stopped = None;
+        self.batch = Batch {
+            epoch,
+            ..Batch::default()
+        };
         Ok(())
     }
 

@@ -193,7 +193,8 @@ impl Simulation {
     }
 
     /// Replaces the state (same length as [`Simulation::state`]) and sets the time to `t` (rounded
-    /// to a whole number of steps).
+    /// to a whole number of steps). The live parameters of the timeline take their values at `t`
+    /// (an entry that starts after `t` is undone), as a run that reached `t` has them.
     pub fn set_state(&mut self, t: f64, x: &[f64]) -> Result<(), ScenarioError> {
         if x.len() != self.x.len() || !(t.is_finite() && t >= 0.0) {
             return Err(ScenarioError::Inconsistent {
@@ -208,6 +209,13 @@ impl Simulation {
         self.x.copy_from_slice(x);
         self.steps = (t / self.dt).round() as u64;
         self.first_stage_at = None;
+        for (key, v) in &self.initial_live {
+            // The keys were accepted at construction: setting them back cannot fail.
+            let _ = self.model.set_live(key, *v);
+        }
+        // The entries' values were accepted at construction too; a failure would recur, and be
+        // reported, at the next step, which applies the timeline again.
+        let _ = self.apply_timeline(self.time());
         Ok(())
     }
 

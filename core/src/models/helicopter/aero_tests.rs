@@ -472,6 +472,48 @@ fn the_timeline_ramps_a_live_parameter_and_reset_restores_it() {
     assert!((y[i] - 0.02).abs() < 1e-15, "reset restores the collective");
 }
 
+/// Setting the state back to a time before a timeline entry started undoes the entry (the live
+/// parameters are the timeline's at that time), so the run from there repeats bit for bit: a
+/// step of the collective (no ramp) at 0.1 s, the state set back to 0.05 s from 0.2 s.
+#[test]
+fn set_state_gives_the_live_parameters_of_the_timeline_at_its_time() {
+    let mut s = aero_rotor(2, 30.0, "locked", 0.02, "stations = 5", "");
+    s.run.timeline.push(crate::scenario::TimelineEntry {
+        at: 0.1,
+        key: "rotor.collective".into(),
+        to: 0.1,
+        ramp: 0.0,
+    });
+    s.validate().expect("valid timeline");
+    let mut sim = Simulation::new(&s).expect("builds");
+    let i = channel(&sim, "blade1_feather");
+    let mut y = vec![0.0; sim.channel_names().len()];
+    for _ in 0..50 {
+        sim.step().expect("steps");
+    }
+    let (t_back, x_back) = (sim.time(), sim.state().to_vec());
+    for _ in 0..50 {
+        sim.step().expect("steps");
+    }
+    let first = sim.state().to_vec();
+    for _ in 0..100 {
+        sim.step().expect("steps");
+    }
+    sim.sample(&mut y);
+    assert!((y[i] - 0.1).abs() < 1e-15, "the step has acted: {}", y[i]);
+    sim.set_state(t_back, &x_back).expect("same shape");
+    sim.sample(&mut y);
+    assert!(
+        (y[i] - 0.02).abs() < 1e-15,
+        "back before the step: {}",
+        y[i]
+    );
+    for _ in 0..50 {
+        sim.step().expect("steps");
+    }
+    assert_eq!(sim.state(), &first[..], "the run repeats from there");
+}
+
 /// The timeline takes only live keys, at valid times, and never a value out of range.
 #[test]
 fn the_timeline_refuses_what_a_run_cannot_change() {
