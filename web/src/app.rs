@@ -74,6 +74,8 @@ pub struct RotorLabApp {
     pub(crate) paused: bool,
     pub(crate) speed: usize,
     pub(crate) real_time_factor: f64,
+    /// The simulated and real time of the last frames, for [`Self::real_time_factor`].
+    real_time: crate::frame_rate::RealTimeMeter,
     pub(crate) tab: Tab,
     /// The plot tabs.
     pub(crate) views: Views,
@@ -171,6 +173,7 @@ impl RotorLabApp {
             paused: true,
             speed: speed_index(url.speed),
             real_time_factor: 0.0,
+            real_time: Default::default(),
             tab: url.lesson.tabs()[0],
             views: Views {
                 time_plot: TimePlot::new(url.lesson.plotted_channels()),
@@ -513,6 +516,7 @@ impl RotorLabApp {
     fn advance(&mut self, dt: f64) {
         if self.paused {
             self.real_time_factor = 0.0;
+            self.real_time.clear();
             if let Some(r) = self.session.runner_mut() {
                 r.paused_frame();
                 if let Some(msg) = r.stopped() {
@@ -535,11 +539,9 @@ impl RotorLabApp {
                 self.last_error = Some(msg.to_owned());
             }
         }
-        if dt > 0.0 {
-            // Against the real time that passed (a frame slower than the cap shows as < 1×).
-            let rtf = report.sim_seconds / dt;
-            self.real_time_factor += 0.1 * (rtf - self.real_time_factor);
-        }
+        // Against the real time that passed (a frame slower than the cap shows as < 1×).
+        self.real_time.frame(report.sim_seconds, dt);
+        self.real_time_factor = self.real_time.factor();
     }
 
     fn run_analyses(&mut self) {

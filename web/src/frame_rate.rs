@@ -54,9 +54,76 @@ impl FrameRate {
     }
 }
 
+/// Time constant of the real-time factor, s.
+const RTF_WINDOW_S: f64 = 1.0;
+
+/// How fast simulated time runs against real time, as the top bar shows it: the ratio of the
+/// simulated and the real seconds of the last frames, each decayed over about
+/// [`RTF_WINDOW_S`] of real time. A ratio of sums, not an average of each frame's ratio: a run
+/// stepped in the worker brings its steps in batches that need not match the frames (none in
+/// one frame, two in the next, one after a short frame), and a short frame with a batch would
+/// otherwise read as many times real time.
+#[derive(Clone, Debug, Default)]
+pub struct RealTimeMeter {
+    sim_s: f64,
+    real_s: f64,
+}
+
+impl RealTimeMeter {
+    /// Takes a frame of `real_s` seconds that advanced the run by `sim_s` seconds.
+    pub fn frame(&mut self, sim_s: f64, real_s: f64) {
+        if !(real_s > 0.0 && real_s <= MAX_INTERVAL_S && sim_s.is_finite()) {
+            return;
+        }
+        let keep = (-real_s / RTF_WINDOW_S).exp();
+        self.sim_s = self.sim_s * keep + sim_s;
+        self.real_s = self.real_s * keep + real_s;
+    }
+
+    /// Simulated seconds per real second (0 before the first frame).
+    pub fn factor(&self) -> f64 {
+        if self.real_s > 0.0 {
+            self.sim_s / self.real_s
+        } else {
+            0.0
+        }
+    }
+
+    /// Forgets the frames (a pause: the run starts its count again).
+    pub fn clear(&mut self) {
+        *self = Self::default();
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Batches that do not match the frames read as the rate they make over time. At 1×: 0.25 s
+    /// frames bringing nothing, each followed by a 0.02 s frame bringing the 0.27 s of steps
+    /// made meanwhile (a late batch), read within 15 % of 1× once a second has passed; the
+    /// average of the frames' ratios would read about 6.8×. Then 0.25 s frames with the steps
+    /// arriving as nothing and two frames' worth read 1× within the window's ripple.
+    #[test]
+    fn bunched_batches_read_as_the_rate_they_make() {
+        let mut m = RealTimeMeter::default();
+        for k in 0..8 {
+            m.frame(0.0, 0.25);
+            m.frame(0.27, 0.02);
+            if k >= 4 {
+                assert!((m.factor() - 1.0).abs() < 0.15, "{}", m.factor());
+            }
+        }
+        for k in 0..12 {
+            let sim = if k % 2 == 0 { 0.0 } else { 0.5 };
+            m.frame(sim, 0.25);
+            assert!((m.factor() - 1.0).abs() < 0.6, "{}", m.factor());
+        }
+        m.clear();
+        assert_eq!(m.factor(), 0.0);
+        m.frame(1.0, 0.1);
+        assert!((m.factor() - 10.0).abs() < 1e-12);
+    }
 
     #[test]
     fn a_steady_rate_reads_as_itself() {
