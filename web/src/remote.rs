@@ -100,10 +100,17 @@ pub fn worker_panic_message() -> Option<String> {
     LAST_PANIC.lock().ok().and_then(|slot| slot.clone())
 }
 
+/// A message of the worker as it arrived (read into the page's memory when it is taken), or the
+/// worker's error event in words.
+enum Arrived {
+    Message(JsValue),
+    Error(LinkError),
+}
+
 /// What the page's side of the worker shares with its message handler.
 struct Shared {
     worker: web_sys::Worker,
-    inbox: RefCell<VecDeque<Result<Batch, LinkError>>>,
+    inbox: RefCell<VecDeque<Arrived>>,
     /// The worker could not start, or failed: new runs step in the page.
     unavailable: Cell<bool>,
     /// A batch has arrived (the worker runs).
@@ -131,7 +138,10 @@ impl WorkerLink {
         let on_message = Closure::<dyn FnMut(web_sys::MessageEvent)>::new(
             move |event: web_sys::MessageEvent| {
                 if let Some(shared) = weak.upgrade() {
-                    shared.take(decode(&event.data()));
+                    shared
+                        .inbox
+                        .borrow_mut()
+                        .push_back(Arrived::Message(event.data()));
                     repaint.request_repaint();
                 }
             },
@@ -146,13 +156,14 @@ impl WorkerLink {
                     Some(e) => format!("the simulation worker failed: {}", e.message()),
                     None => "the simulation worker's script did not load".to_owned(),
                 };
-                shared.take(if shared.running.get() {
-                    Err(LinkError::Failed(format!(
+                let error = if shared.running.get() {
+                    LinkError::Failed(format!(
                         "The simulation stopped with an internal error: {what}"
-                    )))
+                    ))
                 } else {
-                    Err(LinkError::Unavailable(what))
-                });
+                    LinkError::Unavailable(what)
+                };
+                shared.inbox.borrow_mut().push_back(Arrived::Error(error));
                 ctx.request_repaint();
             }
         });
@@ -175,13 +186,17 @@ impl WorkerLink {
 }
 
 impl Shared {
-    /// Queues what the worker sent, noting whether it runs or could not start.
-    fn take(&self, item: Result<Batch, LinkError>) {
+    /// The oldest arrival as a batch or an error, noting whether the worker runs or is gone.
+    fn take(&self) -> Option<Result<Batch, LinkError>> {
+        let item = match self.inbox.borrow_mut().pop_front()? {
+            Arrived::Message(data) => decode(&data),
+            Arrived::Error(e) => Err(e),
+        };
         match &item {
             Ok(_) => self.running.set(true),
             Err(_) => self.unavailable.set(true),
         }
-        self.inbox.borrow_mut().push_back(item);
+        Some(item)
     }
 }
 
@@ -219,7 +234,8 @@ impl Link for WorkerLink {
         }
     }
 
-    fn receive(&mut self) -> Vec<Result<Batch, LinkError>> {
-        self.shared.inbox.borrow_mut().drain(..).collect()
+    fn receive(&mut self) -> Box<dyn Iterator<Item = Result<Batch, LinkError>> + '_> {
+        let shared = &self.shared;
+        Box::new(std::iter::from_fn(move || shared.take()))
     }
 }

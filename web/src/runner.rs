@@ -330,9 +330,10 @@ impl SimRunner {
     /// the tips into the trail, the last state into the drawn copy.
     fn receive(&mut self) -> Advance {
         let mut report = Advance::default();
-        let Some(link) = self.link.as_mut() else {
+        let Some(mut link) = self.link.take() else {
             return report;
         };
+        let mut keep = true;
         for item in link.receive() {
             match item {
                 Ok(batch) if batch.epoch == self.epoch => self.apply(batch, &mut report),
@@ -342,17 +343,20 @@ impl SimRunner {
                     // change goes on here, in the frame.
                     log::warn!("RotorLab steps its simulation in the page from now on: {message}");
                     self.stopped = Some(message);
-                    self.link = None;
                     self.held = true;
+                    keep = false;
                     break;
                 }
                 Err(LinkError::Unavailable(why)) => {
                     // The run goes on here, from the last state the stepping side sent.
                     log::warn!("RotorLab steps its simulation in the page: {why}");
-                    self.link = None;
+                    keep = false;
                     break;
                 }
             }
+        }
+        if keep {
+            self.link = Some(link);
         }
         report.sim_seconds = report.steps as f64 * self.sim.dt();
         report
@@ -786,9 +790,9 @@ mod tests {
         fn send(&mut self, command: Command) {
             self.inner.send(command);
         }
-        fn receive(&mut self) -> Vec<Result<Batch, LinkError>> {
-            let fresh = self.inner.receive();
-            std::mem::replace(&mut self.in_flight, fresh)
+        fn receive(&mut self) -> Box<dyn Iterator<Item = Result<Batch, LinkError>> + '_> {
+            let fresh: Vec<_> = self.inner.receive().collect();
+            Box::new(std::mem::replace(&mut self.in_flight, fresh).into_iter())
         }
     }
 
@@ -876,8 +880,10 @@ mod tests {
 
     impl Link for NeverStarts {
         fn send(&mut self, _: Command) {}
-        fn receive(&mut self) -> Vec<Result<Batch, LinkError>> {
-            vec![Err(LinkError::Unavailable("no worker here".into()))]
+        fn receive(&mut self) -> Box<dyn Iterator<Item = Result<Batch, LinkError>> + '_> {
+            Box::new(std::iter::once(Err(LinkError::Unavailable(
+                "no worker here".into(),
+            ))))
         }
     }
 

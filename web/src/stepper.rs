@@ -93,6 +93,10 @@ pub struct Batch {
     pub finished: bool,
 }
 
+/// The most history rows in one batch: a slice that reaches them ends early, so that a batch
+/// stays small (about 100 KiB at 50 channels) however fast the model steps.
+pub const MAX_BATCH_ROWS: usize = 256;
+
 /// The stepping side's simulation and what it owes the page.
 #[derive(Default)]
 pub struct Stepper {
@@ -216,7 +220,8 @@ impl Stepper {
     pub fn run(&mut self, budget_ms: f64, clock_ms: &dyn Fn() -> f64) -> Option<Batch> {
         let start = clock_ms();
         let mut taken = 0u64;
-        while self.busy() {
+        let full = MAX_BATCH_ROWS * self.sample.len().max(1);
+        while self.busy() && self.batch.rows.len() < full {
             self.step();
             taken += 1;
             // Reading the clock costs more than a step in wasm.
@@ -290,8 +295,9 @@ pub enum LinkError {
 pub trait Link {
     /// Sends one command.
     fn send(&mut self, command: Command);
-    /// The batches that have arrived since the last call, oldest first.
-    fn receive(&mut self) -> Vec<Result<Batch, LinkError>>;
+    /// The batches that have arrived since the last call, oldest first, each made when it is
+    /// taken (so the page holds one batch at a time, whatever a slow frame let pile up).
+    fn receive(&mut self) -> Box<dyn Iterator<Item = Result<Batch, LinkError>> + '_>;
 }
 
 /// A stepping side in the same thread, run when the page receives: the tests' stand-in for the
@@ -324,15 +330,55 @@ impl Link for Loopback {
         }
     }
 
-    fn receive(&mut self) -> Vec<Result<Batch, LinkError>> {
-        self.stepper
-            .run(self.budget_ms, self.clock_ms.as_ref())
-            .into_iter()
-            .map(|batch| {
-                // Through JSON, as the page gets the worker's summary.
-                let json = serde_json::to_string(&batch).expect("batches serialize");
-                Ok(serde_json::from_str(&json).expect("batches parse"))
+    fn receive(&mut self) -> Box<dyn Iterator<Item = Result<Batch, LinkError>> + '_> {
+        // One slice after another until nothing more happens, each through JSON as the page
+        // gets the worker's summary.
+        Box::new(std::iter::from_fn(move || {
+            let batch = self.stepper.run(self.budget_ms, self.clock_ms.as_ref())?;
+            let json = serde_json::to_string(&batch).expect("batches serialize");
+            Some(Ok(serde_json::from_str(&json).expect("batches parse")))
+        }))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// However many steps are owed, a batch holds at most [`MAX_BATCH_ROWS`] rows; the batches
+    /// together hold every step and every row.
+    #[test]
+    fn a_batch_holds_at_most_its_rows() {
+        let s = Scenario::preset("seed-spinup").expect("preset");
+        let mut stepper = Stepper::default();
+        stepper
+            .handle(Command::Start {
+                epoch: 7,
+                scenario: s.to_toml(),
+                record_stride: 5,
+                duration: s.run.duration,
             })
-            .collect()
+            .expect("starts");
+        stepper
+            .handle(Command::Grant {
+                steps: 10_000,
+                cap: u64::MAX,
+            })
+            .expect("grants");
+        let width = Simulation::new(&s).expect("builds").channel_names().len();
+        let (mut steps, mut rows, mut batches) = (0, 0, 0);
+        while let Some(b) = stepper.run(1e9, &|| 0.0) {
+            assert_eq!(b.epoch, 7);
+            assert!(
+                b.rows.len() <= MAX_BATCH_ROWS * width,
+                "{} rows",
+                b.rows.len() / width
+            );
+            steps += b.steps;
+            rows += b.rows.len() / width;
+            batches += 1;
+        }
+        assert_eq!((steps, rows), (10_000, 2_000));
+        assert!(batches >= 2_000 / MAX_BATCH_ROWS);
     }
 }
