@@ -117,14 +117,21 @@ impl RowWriter {
         }
     }
 
-    /// Ends the writer after its error and returns that error.
-    fn stop(&mut self) -> String {
+    /// Tells the writer that no more rows come, waits for it, and returns its sink or its error.
+    fn join(&mut self) -> Result<Box<dyn Write + Send>, String> {
         self.to_writer = None;
         match self.thread.take().map(JoinHandle::join) {
-            Some(Ok(Err(e))) => e,
-            Some(Ok(Ok(_))) => "the output writer stopped early".to_owned(),
-            Some(Err(_)) => "the output writer failed".to_owned(),
-            None => "the output writer has already stopped".to_owned(),
+            Some(Ok(result)) => result,
+            Some(Err(_)) => Err("the output writer failed".to_owned()),
+            None => Err("the output writer has already stopped".to_owned()),
+        }
+    }
+
+    /// Ends the writer after its error and returns that error.
+    fn stop(&mut self) -> String {
+        match self.join() {
+            Err(e) => e,
+            Ok(_) => "the output writer stopped early".to_owned(),
         }
     }
 
@@ -133,12 +140,7 @@ impl RowWriter {
         if !self.chunk.is_empty() {
             self.send()?;
         }
-        self.to_writer = None;
-        match self.thread.take().map(JoinHandle::join) {
-            Some(Ok(result)) => result,
-            Some(Err(_)) => Err("the output writer failed".to_owned()),
-            None => Err("the output writer has already stopped".to_owned()),
-        }
+        self.join()
     }
 }
 

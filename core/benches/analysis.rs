@@ -24,6 +24,22 @@ fn seed() -> Scenario {
     s
 }
 
+/// A of `heli` about `x` at t = 0 into `a` (central differences, the studies' step).
+fn jacobian(heli: &mut Helicopter, x: &[f64], a: &mut DMatrix<f64>) {
+    state_jacobian(heli, 0.0, x, 1e-6, |h, j| h.tangent_scale(x, j), a).expect("linearizes");
+}
+
+/// 200 rotor speeds from 10 to 44.4 rad/s.
+fn omega_sweep() -> SweepSpec {
+    SweepSpec {
+        param: OMEGA_KEY.into(),
+        from: 10.0,
+        to: 44.4,
+        steps: 200,
+        spacing: Spacing::Linear,
+    }
+}
+
 fn bench(c: &mut Criterion) {
     let s = seed();
     let mut heli = Helicopter::new(&s).expect("the preset builds");
@@ -33,15 +49,7 @@ fn bench(c: &mut Criterion) {
     let mut a = DMatrix::zeros(n, n);
     c.bench_function("analysis/linearize_A_plus_eigen_seed_spinup", |b| {
         b.iter(|| {
-            state_jacobian(
-                &mut heli,
-                0.0,
-                &x0,
-                1e-6,
-                |h, j| h.tangent_scale(&x0, j),
-                &mut a,
-            )
-            .expect("linearizes");
+            jacobian(&mut heli, &x0, &mut a);
             black_box(eigen_decomposition(&a).expect("decomposes"))
         })
     });
@@ -52,15 +60,7 @@ fn bench(c: &mut Criterion) {
             )
         })
     });
-    state_jacobian(
-        &mut heli,
-        0.0,
-        &x0,
-        1e-6,
-        |h, j| h.tangent_scale(&x0, j),
-        &mut a,
-    )
-    .expect("linearizes");
+    jacobian(&mut heli, &x0, &mut a);
     c.bench_function("analysis/eigen_decomposition_seed_spinup", |b| {
         b.iter(|| black_box(eigen_decomposition(&a).expect("decomposes")))
     });
@@ -88,38 +88,14 @@ fn bench(c: &mut Criterion) {
     let mut af = DMatrix::zeros(nf, nf);
     c.bench_function("analysis/linearize_A_plus_eigen_seed_spinup_full", |b| {
         b.iter(|| {
-            state_jacobian(
-                &mut hf,
-                0.0,
-                &xf,
-                1e-6,
-                |h, j| h.tangent_scale(&xf, j),
-                &mut af,
-            )
-            .expect("linearizes");
+            jacobian(&mut hf, &xf, &mut af);
             black_box(eigen_decomposition(&af).expect("decomposes"))
         })
     });
-    state_jacobian(
-        &mut hf,
-        0.0,
-        &xf,
-        1e-6,
-        |h, j| h.tangent_scale(&xf, j),
-        &mut af,
-    )
-    .expect("linearizes");
+    jacobian(&mut hf, &xf, &mut af);
     c.bench_function("analysis/linearize_A_seed_spinup_full", |b| {
         b.iter(|| {
-            state_jacobian(
-                &mut hf,
-                0.0,
-                &xf,
-                1e-6,
-                |h, j| h.tangent_scale(&xf, j),
-                &mut af,
-            )
-            .expect("linearizes");
+            jacobian(&mut hf, &xf, &mut af);
             black_box(&af);
         })
     });
@@ -136,13 +112,7 @@ fn bench(c: &mut Criterion) {
     g.sample_size(10);
     g.bench_function("locus_200_points_seed_spinup", |b| {
         b.iter(|| {
-            let spec = SweepSpec {
-                param: OMEGA_KEY.into(),
-                from: 10.0,
-                to: 44.4,
-                steps: 200,
-                spacing: Spacing::Linear,
-            };
+            let spec = omega_sweep();
             let sweep = scenario_locus(&s, spec, OperatingPoint::Initial, Frame::Rotating)
                 .expect("sweep starts");
             black_box(sweep.run().expect("sweep runs"))
@@ -154,13 +124,7 @@ fn bench(c: &mut Criterion) {
     ] {
         g.bench_function(name, |b| {
             b.iter(|| {
-                let spec = SweepSpec {
-                    param: OMEGA_KEY.into(),
-                    from: 10.0,
-                    to: 44.4,
-                    steps: 200,
-                    spacing: Spacing::Linear,
-                };
+                let spec = omega_sweep();
                 let mut sweep =
                     scenario_locus(&free, spec, OperatingPoint::Initial, Frame::Rotating)
                         .expect("sweep starts");

@@ -73,9 +73,8 @@ pub struct RotorLabApp {
     pub(crate) session: Session,
     pub(crate) paused: bool,
     pub(crate) speed: usize,
-    pub(crate) real_time_factor: f64,
-    /// The simulated and real time of the last frames, for [`Self::real_time_factor`].
-    real_time: crate::frame_rate::RealTimeMeter,
+    /// The simulated and real time of the last frames: the real-time factor the top bar shows.
+    pub(crate) real_time: crate::frame_rate::RealTimeMeter,
     pub(crate) tab: Tab,
     /// The plot tabs.
     pub(crate) views: Views,
@@ -172,7 +171,6 @@ impl RotorLabApp {
             // A lesson opens paused at t = 0: the student reads the prediction, then starts.
             paused: true,
             speed: speed_index(url.speed),
-            real_time_factor: 0.0,
             real_time: Default::default(),
             tab: url.lesson.tabs()[0],
             views: Views {
@@ -515,7 +513,6 @@ impl RotorLabApp {
 
     fn advance(&mut self, dt: f64) {
         if self.paused {
-            self.real_time_factor = 0.0;
             self.real_time.clear();
             if let Some(r) = self.session.runner_mut() {
                 r.paused_frame();
@@ -541,7 +538,6 @@ impl RotorLabApp {
         }
         // Against the real time that passed (a frame slower than the cap shows as < 1×).
         self.real_time.frame(report.sim_seconds, dt);
-        self.real_time_factor = self.real_time.factor();
     }
 
     fn run_analyses(&mut self) {
@@ -727,7 +723,7 @@ impl RotorLabApp {
             preset: self.session.preset.clone(),
             tab: self.tab.title().to_owned(),
             omega: self.session.runner().map_or(0.0, |r| r.rotor_speed()),
-            real_time_factor: self.real_time_factor,
+            real_time_factor: self.real_time.factor(),
             one_per_rev: self.views.spectrogram.one_per_rev,
             one_per_rev_max: self.views.spectrogram.one_per_rev_max,
             unstable_from: band.first().copied(),

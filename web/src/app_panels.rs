@@ -145,7 +145,7 @@ impl RotorLabApp {
             }
             ui.monospace(format!("t = {t:7.3} s / {duration:.1} s"));
             ui.separator();
-            ui.monospace(format!("{:5.1}× real time", self.real_time_factor));
+            ui.monospace(format!("{:5.1}× real time", self.real_time.factor()));
             ui.separator();
             self.frame_rate_readout(ui);
             ui.separator();

@@ -78,6 +78,15 @@ pub fn set_link_factory(factory: Option<LinkFactory>) {
     LINK_FACTORY.with(|f| *f.borrow_mut() = factory);
 }
 
+/// What the page says when `sim` stopped on `error` (with the step-size cause where the step
+/// explains it), in the frame or in the worker alike.
+pub(crate) fn stopped_text(sim: &Simulation, error: &str) -> String {
+    let message = rotorlab::analysis::stop_message(sim, error);
+    format!(
+        "The simulation stopped: {message}. The state shown is the last good one; change a parameter or reset."
+    )
+}
+
 /// What one call of [`SimRunner::advance`] did.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Advance {
@@ -248,12 +257,7 @@ impl SimRunner {
         }
         let dt = self.sim.dt();
         let wanted_steps = match speed {
-            Speed::Factor(f) => {
-                self.backlog += real_dt.clamp(0.0, MAX_FRAME_DT) * f;
-                // Never carry more than one frame's worth: a slow frame is not made up later.
-                self.backlog = self.backlog.min(MAX_FRAME_DT * f.max(1.0));
-                (self.backlog / dt).floor() as u64
-            }
+            Speed::Factor(f) => self.accrue(real_dt, f),
             Speed::AsFastAsPossible => u64::MAX,
         };
         let start = clock_ms();
@@ -278,6 +282,14 @@ impl SimRunner {
         report
     }
 
+    /// Adds the frame's `real_dt` at `factor` to the simulated time owed (never more than one
+    /// frame's worth: a slow frame is not made up later) and returns the whole steps it makes.
+    fn accrue(&mut self, real_dt: f64, factor: f64) -> u64 {
+        self.backlog += real_dt.clamp(0.0, MAX_FRAME_DT) * factor;
+        self.backlog = self.backlog.min(MAX_FRAME_DT * factor.max(1.0));
+        (self.backlog / self.sim.dt()).floor() as u64
+    }
+
     /// A linked run's frame: grants the stepping side the steps real time asks for (at most
     /// half a second of real time's worth, as in the frame), and takes back what it has done.
     fn advance_linked(&mut self, real_dt: f64, speed: Speed) -> Advance {
@@ -289,9 +301,7 @@ impl SimRunner {
             Speed::Factor(f) => f,
             Speed::AsFastAsPossible => MAX_LINKED_FACTOR,
         };
-        self.backlog += real_dt.clamp(0.0, MAX_FRAME_DT) * factor;
-        self.backlog = self.backlog.min(MAX_FRAME_DT * factor.max(1.0));
-        let steps = (self.backlog / dt).floor() as u64;
+        let steps = self.accrue(real_dt, factor);
         self.backlog = (self.backlog - steps as f64 * dt).max(0.0);
         let cap = (MAX_FRAME_DT * factor.max(1.0) / dt).ceil() as u64;
         self.held = false;
@@ -366,13 +376,10 @@ impl SimRunner {
         report.steps += batch.steps;
         self.steps_since_record = (self.steps_since_record + batch.steps) % self.record_stride;
         let n = self.sample.len();
-        for row in batch.rows.chunks_exact(n.max(1)).filter(|_| n > 0) {
-            self.history.push(row);
-            self.sample.copy_from_slice(row);
-            if let Some(live) = self.spectrogram.as_mut()
-                && let Ok(true) = live.stream.push_sample(row[live.channel])
-            {
-                live.revision += 1;
+        if n > 0 {
+            for row in batch.rows.chunks_exact(n) {
+                self.sample.copy_from_slice(row);
+                self.record_sample();
             }
         }
         for tip in batch.tips.chunks_exact(4) {
@@ -427,10 +434,7 @@ impl SimRunner {
             return false;
         }
         if let Err(e) = self.sim.step() {
-            let message = rotorlab::analysis::stop_message(&self.sim, &e.to_string());
-            self.stopped = Some(format!(
-                "The simulation stopped: {message}. The state shown is the last good one; change a parameter or reset."
-            ));
+            self.stopped = Some(stopped_text(&self.sim, &e.to_string()));
             return false;
         }
         if self.sim.time() >= self.duration - 0.5 * self.sim.dt() {
@@ -440,18 +444,23 @@ impl SimRunner {
         if self.steps_since_record >= self.record_stride {
             self.steps_since_record = 0;
             self.sim.sample(&mut self.sample);
-            self.history.push(&self.sample);
+            self.record_sample();
             let t = self.sim.time();
             if let Some(tip) = crate::helicopter::scene::first_blade_tip(self.sim.body_poses()) {
                 self.tips.push(t, tip);
             }
-            if let Some(live) = self.spectrogram.as_mut()
-                && let Ok(true) = live.stream.push_sample(self.sample[live.channel])
-            {
-                live.revision += 1;
-            }
         }
         true
+    }
+
+    /// Records [`Self::sample`] as the newest history row and feeds it to the live spectrogram.
+    fn record_sample(&mut self) {
+        self.history.push(&self.sample);
+        if let Some(live) = self.spectrogram.as_mut()
+            && let Ok(true) = live.stream.push_sample(self.sample[live.channel])
+        {
+            live.revision += 1;
+        }
     }
 
     /// Switches to a changed scenario without losing the run: when the state has the same shape

@@ -93,6 +93,16 @@ pub struct Batch {
     pub finished: bool,
 }
 
+impl Batch {
+    /// A batch of run `epoch` with nothing in it yet.
+    fn empty(epoch: u64) -> Self {
+        Self {
+            epoch,
+            ..Self::default()
+        }
+    }
+}
+
 /// The most history rows in one batch: a slice that reaches them ends early, so that a batch
 /// stays small (about 100 KiB at 50 channels) however fast the model steps.
 pub const MAX_BATCH_ROWS: usize = 256;
@@ -190,10 +200,7 @@ impl Stepper {
         self.owed = 0;
         self.steps_since_record = steps_since_record;
         self.stopped = None;
-        self.batch = Batch {
-            epoch,
-            ..Batch::default()
-        };
+        self.batch = Batch::empty(epoch);
         Ok(())
     }
 
@@ -203,10 +210,7 @@ impl Stepper {
         self.steps_since_record = 0;
         self.stopped = None;
         self.finished = false;
-        self.batch = Batch {
-            epoch: self.epoch,
-            ..Batch::default()
-        };
+        self.batch = Batch::empty(self.epoch);
         self.news = true;
     }
 
@@ -233,13 +237,7 @@ impl Stepper {
             return None;
         }
         let sim = self.sim.as_ref()?;
-        let mut batch = std::mem::replace(
-            &mut self.batch,
-            Batch {
-                epoch: self.epoch,
-                ..Batch::default()
-            },
-        );
+        let mut batch = std::mem::replace(&mut self.batch, Batch::empty(self.epoch));
         batch.time = sim.time();
         batch.state = sim.state().to_vec();
         batch.stopped = self.stopped.clone();
@@ -255,10 +253,7 @@ impl Stepper {
         };
         self.owed -= 1;
         if let Err(e) = sim.step() {
-            let message = rotorlab::analysis::stop_message(sim, &e.to_string());
-            self.stopped = Some(format!(
-                "The simulation stopped: {message}. The state shown is the last good one; change a parameter or reset."
-            ));
+            self.stopped = Some(crate::runner::stopped_text(sim, &e.to_string()));
             self.news = true;
             return;
         }

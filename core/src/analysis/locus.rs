@@ -161,7 +161,6 @@ pub struct LocusSweep<F> {
 /// labeled modes, in the eigen-solver's order (tracking puts them in branch order).
 struct Evaluated {
     omega: f64,
-    n: usize,
     eig: super::EigenDecomposition,
     modes: Vec<Mode>,
 }
@@ -176,18 +175,21 @@ fn evaluate<F: Fn(f64) -> Result<LocusModel, AnalysisError>>(
     value: f64,
 ) -> Result<Evaluated, AnalysisError> {
     let lm = model(value)?;
-    let n = lm.a.nrows();
     let eig = eigen_decomposition(&lm.a)?;
-    let mut v = vec![C64::new(0.0, 0.0); n];
-    let modes = (0..n)
+    let modes = (0..eig.values.len())
         .map(|i| {
-            v.copy_from_slice(eig.vectors.column(i).as_slice());
-            mode_from_eigenvector(&v, eig.values[i], &lm.dofs, lm.omega, lm.rotating_view)
+            let v = eig.vectors.column(i);
+            mode_from_eigenvector(
+                v.as_slice(),
+                eig.values[i],
+                &lm.dofs,
+                lm.omega,
+                lm.rotating_view,
+            )
         })
         .collect();
     Ok(Evaluated {
         omega: lm.omega,
-        n,
         eig,
         modes,
     })
@@ -272,12 +274,8 @@ impl<F: Fn(f64) -> Result<LocusModel, AnalysisError> + Sync> LocusSweep<F> {
 
     /// Tracks the branches of the evaluated `value` from the previous point and stores it.
     fn accept(&mut self, value: f64, ev: Evaluated) -> Result<(), AnalysisError> {
-        let Evaluated {
-            omega,
-            n,
-            eig,
-            modes,
-        } = ev;
+        let Evaluated { omega, eig, modes } = ev;
+        let n = eig.values.len();
         if let Some(n0) = self.n
             && n0 != n
         {
