@@ -3,7 +3,7 @@
 
 use super::config::quat_at;
 use super::data::Data;
-use super::model::{Kind, Model, RotKind, WORLD};
+use super::model::{Kind, Model, RotKind, ShiftKind, WORLD};
 use crate::spatial::{ForceVec, MotionVec, Transform};
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
@@ -127,41 +127,132 @@ fn rotate_rows<const I: usize, const J: usize>(m: &Matrix3<f64>, c: f64, s: f64)
     out
 }
 
+/// E v for the rotation about e_k with E_II = E_JJ = c, E_IJ = s, E_JI = −s.
+#[inline(always)]
+fn rotate_about_axis(v: &Vector3<f64>, k: usize, c: f64, s: f64) -> Vector3<f64> {
+    match k {
+        0 => rotate_in_plane::<1, 2>(v, c, s),
+        1 => rotate_in_plane::<2, 0>(v, c, s),
+        _ => rotate_in_plane::<0, 1>(v, c, s),
+    }
+}
+
+/// [`rotate_about_axis`] with the plane's indices known at compile time.
+#[inline(always)]
+fn rotate_in_plane<const I: usize, const J: usize>(
+    v: &Vector3<f64>,
+    c: f64,
+    s: f64,
+) -> Vector3<f64> {
+    let mut out = *v;
+    out[I] = c * v[I] + s * v[J];
+    out[J] = -s * v[I] + c * v[J];
+    out
+}
+
+/// Eᵀ v for the rotation of [`rotate_about_axis`].
+#[inline(always)]
+fn rotate_about_axis_tr(v: &Vector3<f64>, k: usize, c: f64, s: f64) -> Vector3<f64> {
+    rotate_about_axis(v, k, c, -s)
+}
+
+/// a × (w e_k).
+#[inline(always)]
+fn cross_axis(a: &Vector3<f64>, k: usize, w: f64) -> Vector3<f64> {
+    match k {
+        0 => Vector3::new(0.0, a.z * w, -a.y * w),
+        1 => Vector3::new(-a.z * w, 0.0, a.x * w),
+        _ => Vector3::new(a.y * w, -a.x * w, 0.0),
+    }
+}
+
+/// The rotation E = E_J E_T of `x_up` for a revolute body about ±e_k, applied factor by factor.
+#[derive(Clone, Copy)]
+struct UpRotation<'a> {
+    k: usize,
+    c: f64,
+    s: f64,
+    place: RotKind,
+    place_rot: &'a Matrix3<f64>,
+}
+
+impl<'a> UpRotation<'a> {
+    #[inline(always)]
+    fn new(model: &'a Model, i: usize, k: usize, (c, s): (f64, f64)) -> Self {
+        UpRotation {
+            k,
+            c,
+            s,
+            place: model.place_rot[i],
+            place_rot: &model.placements[i].rot,
+        }
+    }
+
+    /// E v.
+    #[inline(always)]
+    fn apply(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        let w = match self.place {
+            RotKind::Identity => *v,
+            RotKind::Axis(k2, c2, s2) => rotate_about_axis(v, k2, c2, s2),
+            RotKind::General => self.place_rot * v,
+        };
+        rotate_about_axis(&w, self.k, self.c, self.s)
+    }
+
+    /// Eᵀ v.
+    #[inline(always)]
+    fn apply_tr(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        let w = rotate_about_axis_tr(v, self.k, self.c, self.s);
+        match self.place {
+            RotKind::Identity => w,
+            RotKind::Axis(k2, c2, s2) => rotate_about_axis_tr(&w, k2, c2, s2),
+            RotKind::General => self.place_rot.tr_mul(&w),
+        }
+    }
+
+    /// X m for X = (E, r): [E ω; E (v − r × ω)].
+    #[inline(always)]
+    fn apply_motion(&self, r: &Vector3<f64>, shift: ShiftKind, m: &MotionVec) -> MotionVec {
+        let lin = match shift {
+            ShiftKind::None => m.lin,
+            _ => m.lin - r.cross(&m.ang),
+        };
+        MotionVec {
+            ang: self.apply(&m.ang),
+            lin: self.apply(&lin),
+        }
+    }
+
+    /// Xᵀ f for X = (E, r): [Eᵀ n + r × Eᵀ f; Eᵀ f].
+    #[inline(always)]
+    fn inv_apply_force(&self, r: &Vector3<f64>, shift: ShiftKind, f: &ForceVec) -> ForceVec {
+        let lin = self.apply_tr(&f.lin);
+        let ang = self.apply_tr(&f.ang);
+        ForceVec {
+            ang: match shift {
+                ShiftKind::None => ang,
+                _ => ang + r.cross(&lin),
+            },
+            lin,
+        }
+    }
+}
+
 /// Position and velocity stages: x_up, world transforms, body velocities v, velocity-product
 /// accelerations c and body-axis gravity. `q`: nq entries, `v`: nv entries (panics on other lengths).
 pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) {
     for i in 1..model.n_bodies() {
+        if let (Kind::Revolute(_), Some((k, sign))) = (model.kinds[i], model.axis_index[i]) {
+            match k {
+                0 => revolute_kinematics::<0>(model, data, q, v, i, sign),
+                1 => revolute_kinematics::<1>(model, data, q, v, i, sign),
+                _ => revolute_kinematics::<2>(model, data, q, v, i, sign),
+            }
+            continue;
+        }
         let p = model.parents[i];
-        let (x_up, vj) = match (model.kinds[i], model.axis_index[i]) {
-            (Kind::Revolute(u), Some((k, sign))) => {
-                // E_J = rotation about ±e_k: only rows i, j of E_T mix (see `rotated_axis`).
-                let (sn, c) = q[model.q_start[i]].sin_cos();
-                let s = sign * sn;
-                data.joint_cs[i] = (c, s);
-                let place = &model.placements[i];
-                let rot = match k {
-                    0 => rotate_rows::<1, 2>(&place.rot, c, s),
-                    1 => rotate_rows::<2, 0>(&place.rot, c, s),
-                    _ => rotate_rows::<0, 1>(&place.rot, c, s),
-                };
-                let vj = MotionVec {
-                    ang: u.into_inner() * v[model.v_start[i]],
-                    lin: Vector3::zeros(),
-                };
-                (
-                    Transform {
-                        rot,
-                        trans: place.trans,
-                    },
-                    vj,
-                )
-            }
-            _ => {
-                let (xj, vj) =
-                    joint_motion(model.kinds[i], q, v, model.q_start[i], model.v_start[i]);
-                (xj * model.placements[i], vj)
-            }
-        };
+        let (xj, vj) = joint_motion(model.kinds[i], q, v, model.q_start[i], model.v_start[i]);
+        let x_up = xj * model.placements[i];
         let x_world = if p == WORLD {
             x_up
         } else {
@@ -177,6 +268,78 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) 
         data.x_up[i] = x_up;
         data.x_world[i] = x_world;
     }
+}
+
+/// [`forward_kinematics`] of one revolute body about ±e_k of its joint frame: E_J mixes two rows
+/// of the placement's rotation, v_J = ±q̇ e_k, and X_up's rotation is applied factor by factor.
+#[inline(always)]
+fn revolute_kinematics<const K: usize>(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+    v: &[f64],
+    i: usize,
+    sign: f64,
+) {
+    let k = K;
+    let p = model.parents[i];
+    let (sn, c) = q[model.q_start[i]].sin_cos();
+    let s = sign * sn;
+    data.joint_cs[i] = (c, s);
+    let place = &model.placements[i];
+    let rows = |m: &Matrix3<f64>| match k {
+        0 => rotate_rows::<1, 2>(m, c, s),
+        1 => rotate_rows::<2, 0>(m, c, s),
+        _ => rotate_rows::<0, 1>(m, c, s),
+    };
+    let rot = rows(&place.rot);
+    let w = sign * v[model.v_start[i]];
+    let (x_world, vi) = if p == WORLD {
+        let mut ang = Vector3::zeros();
+        ang[k] = w;
+        (
+            Transform {
+                rot,
+                trans: place.trans,
+            },
+            MotionVec {
+                ang,
+                lin: Vector3::zeros(),
+            },
+        )
+    } else {
+        let xw_p = &data.x_world[p];
+        // E_up E_world(p) = E_J (E_T E_world(p)): a placement without rotation leaves only E_J.
+        let world_rot = match model.place_rot[i] {
+            RotKind::Identity => rows(&xw_p.rot),
+            _ => rows(&(place.rot * xw_p.rot)),
+        };
+        let world_trans = match model.place_shift[i] {
+            ShiftKind::None => xw_p.trans,
+            _ => xw_p.trans + xw_p.rot.tr_mul(&place.trans),
+        };
+        let up = UpRotation::new(model, i, k, (c, s));
+        let mut vi = up.apply_motion(&place.trans, model.place_shift[i], &data.v[p]);
+        vi.ang[k] += w;
+        (
+            Transform {
+                rot: world_rot,
+                trans: world_trans,
+            },
+            vi,
+        )
+    };
+    // c = v_i ×m v_J with v_J = [w e_k; 0].
+    data.c[i] = MotionVec {
+        ang: cross_axis(&vi.ang, k, w),
+        lin: cross_axis(&vi.lin, k, w),
+    };
+    data.v[i] = vi;
+    data.x_up[i] = Transform {
+        rot,
+        trans: place.trans,
+    };
+    data.x_world[i] = x_world;
 }
 
 /// The passive generalized force of one 1-DOF joint at (q, q̇), N·m or N (see [`super::JointParams`]).
@@ -334,6 +497,14 @@ fn articulated_body(
     for i in (1..n).rev() {
         let p = model.parents[i];
         let vi = model.v_start[i];
+        if let (Kind::Revolute(_), Some((k, sign))) = (model.kinds[i], model.axis_index[i]) {
+            match k {
+                0 => revolute_about_axis::<0>(model, data, i, sign)?,
+                1 => revolute_about_axis::<1>(model, data, i, sign)?,
+                _ => revolute_about_axis::<2>(model, data, i, sign)?,
+            }
+            continue;
+        }
         match model.kinds[i] {
             Kind::Revolute(_) | Kind::Prismatic(_) => {
                 let ia = &data.ia[i];
@@ -375,24 +546,7 @@ fn articulated_body(
                     ia_red.sub_outer(&u_vec, d_inv);
                     let pa = data.pa[i] + ia_red.mul_motion(&data.c[i]) + u_vec * (u * d_inv);
                     let x = data.x_up[i];
-                    let ia_p = match model.axis_index[i] {
-                        // X_upᵀ I X_up = X_Tᵀ (E_Jᵀ I E_J) X_T: the joint rotation about ±e_k is cheap.
-                        Some((k, _)) => {
-                            let (c, s) = data.joint_cs[i];
-                            let rotated = ia_red.rotated_axis(k, c, s);
-                            let rotated = match model.place_rot[i] {
-                                RotKind::Identity => rotated,
-                                RotKind::Axis(k2, c2, s2) => rotated.rotated_axis(k2, c2, s2),
-                                RotKind::General => rotated.rotated(&model.placements[i].rot),
-                            };
-                            if model.place_shift[i] {
-                                rotated.shifted(&x.trans)
-                            } else {
-                                rotated
-                            }
-                        }
-                        None => ia_red.to_parent(&x),
-                    };
+                    let ia_p = ia_red.to_parent(&x);
                     data.ia[p] += ia_p;
                     let pa_p = x.inv_apply_force(&pa);
                     data.pa[p] += pa_p;
@@ -436,6 +590,14 @@ fn articulated_body(
     for i in 1..n {
         let p = model.parents[i];
         let vi = model.v_start[i];
+        if let (Kind::Revolute(_), Some((k, sign))) = (model.kinds[i], model.axis_index[i]) {
+            match k {
+                0 => revolute_acceleration::<0>(model, data, i, sign),
+                1 => revolute_acceleration::<1>(model, data, i, sign),
+                _ => revolute_acceleration::<2>(model, data, i, sign),
+            }
+            continue;
+        }
         let a_in = data.x_up[i].apply_motion(&data.a[p]) + data.c[i];
         data.a[i] = match model.kinds[i] {
             Kind::Revolute(s) => {
@@ -464,4 +626,77 @@ fn articulated_body(
         };
     }
     check_finite(model, "qdd", &data.qdd, &model.v_owner)
+}
+
+/// Pass 2 for a revolute joint about ±e_k of its body frame (every rotor hinge): U = I^A s is
+/// ±(column k of Ī; row k of H), D = Ī_kk, and the joint rotation of X_upᵀ I^A X_up is a plane
+/// congruence; the projected inertia is formed in place in `data.ia[i]` (pass 3 needs only U, D
+/// and u of this body) and added to the parent's.
+#[inline(always)]
+fn revolute_about_axis<const K: usize>(
+    model: &Model,
+    data: &mut Data,
+    i: usize,
+    sign: f64,
+) -> Result<(), DynamicsError> {
+    let k = K;
+    let p = model.parents[i];
+    let (head, tail) = data.ia.split_at_mut(i);
+    let ia = &mut tail[0];
+    let u_vec = ForceVec {
+        ang: Vector3::new(ia.ang[(0, k)], ia.ang[(1, k)], ia.ang[(2, k)]) * sign,
+        lin: Vector3::new(ia.cross[(k, 0)], ia.cross[(k, 1)], ia.cross[(k, 2)]) * sign,
+    };
+    let d = ia.ang[(k, k)];
+    let scale = ia.ang.trace();
+    if !(d.is_finite() && scale.is_finite() && scale > 0.0 && d > SINGULAR_PIVOT * scale) {
+        let rel = if scale > 0.0 { d / scale } else { d };
+        return Err(DynamicsError::Singular {
+            body: model.body_name(i).to_string(),
+            pivot: rel,
+        });
+    }
+    let d_inv = 1.0 / d;
+    let u = data.tau_total[model.v_start[i]] - sign * data.pa[i].ang[k];
+    data.u_vec[i] = u_vec;
+    data.d_inv[i] = d_inv;
+    data.u[i] = u;
+    if p == WORLD {
+        return Ok(());
+    }
+    ia.sub_outer(&u_vec, d_inv);
+    let pa = data.pa[i] + ia.mul_motion(&data.c[i]) + u_vec * (u * d_inv);
+    // X_upᵀ I X_up = X_Tᵀ (E_Jᵀ I E_J) X_T: the joint rotation about ±e_k first.
+    let (c, s) = data.joint_cs[i];
+    ia.rotate_axis(k, c, s);
+    match model.place_rot[i] {
+        RotKind::Identity => {}
+        RotKind::Axis(k2, c2, s2) => ia.rotate_axis(k2, c2, s2),
+        RotKind::General => *ia = ia.rotated(&model.placements[i].rot),
+    }
+    let place = &model.placements[i];
+    match model.place_shift[i] {
+        ShiftKind::None => {}
+        ShiftKind::Axis(k2, rho) => ia.shift_axis(k2, rho),
+        ShiftKind::General => ia.shift(&place.trans),
+    }
+    head[p] += *ia;
+    let up = UpRotation::new(model, i, k, (c, s));
+    let pa_p = up.inv_apply_force(&place.trans, model.place_shift[i], &pa);
+    data.pa[p] += pa_p;
+    Ok(())
+}
+
+/// Pass 3 for a revolute joint about ±e_K: q̈ = (u − Uᵀ a_in) / D and a = a_in ± q̈ e_K.
+#[inline(always)]
+fn revolute_acceleration<const K: usize>(model: &Model, data: &mut Data, i: usize, sign: f64) {
+    let p = model.parents[i];
+    let up = UpRotation::new(model, i, K, data.joint_cs[i]);
+    let place = &model.placements[i];
+    let a_in = up.apply_motion(&place.trans, model.place_shift[i], &data.a[p]) + data.c[i];
+    let qdd = (data.u[i] - data.u_vec[i].dot_motion(&a_in)) * data.d_inv[i];
+    data.qdd[model.v_start[i]] = qdd;
+    let mut a = a_in;
+    a.ang[K] += sign * qdd;
+    data.a[i] = a;
 }

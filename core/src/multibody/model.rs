@@ -225,6 +225,28 @@ impl RotKind {
     }
 }
 
+/// How a constant translation r is applied cheaply (precomputed from the placements).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum ShiftKind {
+    /// r = 0.
+    None,
+    /// r = ρ e_k: (k, ρ).
+    Axis(usize, f64),
+    /// Any other translation.
+    General,
+}
+
+impl ShiftKind {
+    fn classify(r: &Vector3<f64>) -> ShiftKind {
+        let nonzero: Vec<usize> = (0..3).filter(|&k| r[k] != 0.0).collect();
+        match nonzero.as_slice() {
+            [] => ShiftKind::None,
+            [k] => ShiftKind::Axis(*k, r[*k]),
+            _ => ShiftKind::General,
+        }
+    }
+}
+
 /// A unit axis that is ±e_k: (k, ±1).
 fn coordinate_axis(u: &Vector3<f64>) -> Option<(usize, f64)> {
     (0..3).find_map(|k| {
@@ -255,8 +277,8 @@ pub struct Model {
     pub(crate) axis_index: Vec<Option<(usize, f64)>>,
     /// Classification of each placement rotation.
     pub(crate) place_rot: Vec<RotKind>,
-    /// Whether each placement has a nonzero translation.
-    pub(crate) place_shift: Vec<bool>,
+    /// Classification of each placement translation.
+    pub(crate) place_shift: Vec<ShiftKind>,
     pub(crate) nq: usize,
     pub(crate) nv: usize,
     pub(crate) gravity: Vector3<f64>,
@@ -420,7 +442,7 @@ impl ModelBuilder {
         m.v_start.push(0);
         m.axis_index.push(None);
         m.place_rot.push(RotKind::Identity);
-        m.place_shift.push(false);
+        m.place_shift.push(ShiftKind::None);
         for (k, b) in self.bodies.into_iter().enumerate() {
             let id = k + 1;
             let kind = match &b.joint {
@@ -440,7 +462,7 @@ impl ModelBuilder {
                 _ => None,
             });
             m.place_rot.push(RotKind::classify(&b.placement.rot));
-            m.place_shift.push(b.placement.trans != Vector3::zeros());
+            m.place_shift.push(ShiftKind::classify(&b.placement.trans));
             m.names.push(b.name);
             m.parents.push(b.parent);
             m.joints.push(b.joint);

@@ -187,14 +187,15 @@ impl ArticulatedInertia {
     }
 
     /// Subtracts the rank-one term u uᵀ / d (the projection step of the articulated-body algorithm),
-    /// with `u` given as a force vector [u_ang; u_lin].
-    #[inline]
+    /// with `u` given as a force vector [u_ang; u_lin]. The symmetric blocks Ī and M are computed
+    /// on one triangle and mirrored, so they stay exactly symmetric.
+    #[inline(always)]
     pub fn sub_outer(&mut self, u: &ForceVec, d_inv: f64) {
         let ua = u.ang * d_inv;
         let ul = u.lin * d_inv;
-        self.ang -= ua * u.ang.transpose();
+        sub_sym_outer(&mut self.ang, &ua, &u.ang);
         self.cross -= ua * u.lin.transpose();
-        self.lin -= ul * u.lin.transpose();
+        sub_sym_outer(&mut self.lin, &ul, &u.lin);
     }
 
     /// The inertia expressed in the parent frame of `x` (which maps parent → this frame): Xᵀ I^A X.
@@ -220,26 +221,99 @@ impl ArticulatedInertia {
     /// a frame rotated by θ about +e_k). About a quarter of the multiplications of the general case.
     #[inline]
     pub fn rotated_axis(&self, k: usize, c: f64, s: f64) -> ArticulatedInertia {
-        ArticulatedInertia {
-            ang: congruence_axis(&self.ang, k, c, s),
-            cross: congruence_axis(&self.cross, k, c, s),
-            lin: congruence_axis(&self.lin, k, c, s),
+        let mut out = *self;
+        out.rotate_axis(k, c, s);
+        out
+    }
+
+    /// [`ArticulatedInertia::rotated_axis`] in place.
+    #[inline(always)]
+    pub fn rotate_axis(&mut self, k: usize, c: f64, s: f64) {
+        match k {
+            0 => self.rotate_plane::<1, 2, 0>(c, s),
+            1 => self.rotate_plane::<2, 0, 1>(c, s),
+            _ => self.rotate_plane::<0, 1, 2>(c, s),
         }
+    }
+
+    /// Eᵀ (·) E on each block for the rotation in the (I, J) plane that keeps axis K.
+    #[inline(always)]
+    fn rotate_plane<const I: usize, const J: usize, const K: usize>(&mut self, c: f64, s: f64) {
+        congruence_sym_plane::<I, J, K>(&mut self.ang, c, s);
+        congruence_plane::<I, J>(&mut self.cross, c, s);
+        congruence_sym_plane::<I, J, K>(&mut self.lin, c, s);
     }
 
     /// The same inertia about an origin moved by `r` (m, these coordinates): xlt(r)ᵀ I^A xlt(r),
     /// i.e. Ī' = Ī − H' r× + r× Hᵀ, H' = H + r× M, M' = M.
     #[inline]
     pub fn shifted(&self, r: &Vector3<f64>) -> ArticulatedInertia {
-        // r× A = [r × a_col], A r× = [a_row × r] row by row.
-        let rx_m = cross_columns(r, &self.lin);
-        let h2 = self.cross + rx_m;
-        let h2_rx = rows_cross(&h2, r);
-        let rx_ht = cross_columns(r, &self.cross.transpose());
-        ArticulatedInertia {
-            ang: self.ang - h2_rx + rx_ht,
-            cross: h2,
-            lin: self.lin,
+        let mut out = *self;
+        out.shift(r);
+        out
+    }
+
+    /// [`ArticulatedInertia::shifted`] in place. With P = r× M and T = r× Hᵀ,
+    /// Ī' = Ī + T + Tᵀ − P r× (symmetric: computed on one triangle and mirrored).
+    #[inline(always)]
+    pub fn shift(&mut self, r: &Vector3<f64>) {
+        // r× A = [r × a_col]; A r× = [a_row × r] row by row.
+        let p = cross_columns(r, &self.lin);
+        let t = cross_columns(r, &self.cross.transpose());
+        let pr = |m: usize, n: usize| {
+            // (P r×)_mn = (row m of P × r)_n.
+            let (a, b) = ((n + 1) % 3, (n + 2) % 3);
+            p[(m, a)] * r[b] - p[(m, b)] * r[a]
+        };
+        for m in 0..3 {
+            for n in m..3 {
+                let v = self.ang[(m, n)] + t[(m, n)] + t[(n, m)] - pr(m, n);
+                self.ang[(m, n)] = v;
+                self.ang[(n, m)] = v;
+            }
+        }
+        self.cross += p;
+    }
+
+    /// [`ArticulatedInertia::shift`] for r = ρ e_k (a hinge offset along a body axis): with
+    /// r× zero on axis k, most of the products vanish.
+    #[inline(always)]
+    pub fn shift_axis(&mut self, k: usize, rho: f64) {
+        match k {
+            0 => self.shift_plane::<1, 2, 0>(rho),
+            1 => self.shift_plane::<2, 0, 1>(rho),
+            _ => self.shift_plane::<0, 1, 2>(rho),
+        }
+    }
+
+    /// The shift by r = ρ e_K, (I, J, K) cyclic: r× v has (r× v)_I = −ρ v_J, (r× v)_J = ρ v_I.
+    #[inline(always)]
+    fn shift_plane<const I: usize, const J: usize, const K: usize>(&mut self, rho: f64) {
+        let (m, h) = (self.lin, self.cross);
+        // T = r× Hᵀ: row I = −ρ (column J of H)ᵀ, row J = ρ (column I of H)ᵀ, row K = 0.
+        let ti = |n: usize| -rho * h[(n, J)];
+        let tj = |n: usize| rho * h[(n, I)];
+        // P r× = r× M r×: ρ² [[−M_JJ, M_JI], [M_IJ, −M_II]] on rows and columns (I, J), zero on K.
+        let rho2 = rho * rho;
+        let ang = &mut self.ang;
+        // Ī' = Ī + T + Tᵀ − P r×; Ī'_KK is unchanged (row K of T is zero).
+        let ki = ang[(K, I)] + ti(K);
+        let kj = ang[(K, J)] + tj(K);
+        ang[(K, I)] = ki;
+        ang[(I, K)] = ki;
+        ang[(K, J)] = kj;
+        ang[(J, K)] = kj;
+        let ii = ang[(I, I)] + 2.0 * ti(I) + rho2 * m[(J, J)];
+        let jj = ang[(J, J)] + 2.0 * tj(J) + rho2 * m[(I, I)];
+        let ij = ang[(I, J)] + ti(J) + tj(I) - rho2 * m[(J, I)];
+        ang[(I, I)] = ii;
+        ang[(J, J)] = jj;
+        ang[(I, J)] = ij;
+        ang[(J, I)] = ij;
+        // H' = H + r× M: rows I and J of M, crossed.
+        for n in 0..3 {
+            self.cross[(I, n)] -= rho * m[(J, n)];
+            self.cross[(J, n)] += rho * m[(I, n)];
         }
     }
 
@@ -273,51 +347,61 @@ fn cross_columns(r: &Vector3<f64>, a: &Matrix3<f64>) -> Matrix3<f64> {
     Matrix3::from_columns(&[c0, c1, c2])
 }
 
-/// A r×: row m of the result is (row m of A) × r.
-#[inline]
-fn rows_cross(a: &Matrix3<f64>, r: &Vector3<f64>) -> Matrix3<f64> {
-    let mut out = Matrix3::zeros();
-    for m in 0..3 {
-        let row = Vector3::new(a[(m, 0)], a[(m, 1)], a[(m, 2)]).cross(r);
-        out[(m, 0)] = row.x;
-        out[(m, 1)] = row.y;
-        out[(m, 2)] = row.z;
-    }
-    out
-}
-
-/// Eᵀ A E for E a rotation about coordinate axis k with E_ii = E_jj = c, E_ij = s, E_ji = −s.
-#[inline]
-fn congruence_axis(a: &Matrix3<f64>, k: usize, c: f64, s: f64) -> Matrix3<f64> {
-    match k {
-        0 => congruence_plane::<1, 2>(a, c, s),
-        1 => congruence_plane::<2, 0>(a, c, s),
-        _ => congruence_plane::<0, 1>(a, c, s),
-    }
-}
-
-/// Eᵀ A E for a rotation in the (I, J) plane (constant indices so the compiler unrolls it).
+/// A −= a bᵀ for a symmetric A whose update a bᵀ is symmetric (a ∥ b): one triangle, mirrored.
 #[inline(always)]
-fn congruence_plane<const I: usize, const J: usize>(
-    a: &Matrix3<f64>,
-    c: f64,
-    s: f64,
-) -> Matrix3<f64> {
-    let mut b = *a;
+fn sub_sym_outer(m: &mut Matrix3<f64>, a: &Vector3<f64>, b: &Vector3<f64>) {
+    for i in 0..3 {
+        for j in i..3 {
+            let v = m[(i, j)] - a[i] * b[j];
+            m[(i, j)] = v;
+            m[(j, i)] = v;
+        }
+    }
+}
+
+/// A ← Eᵀ A E for a rotation in the (I, J) plane: E_II = E_JJ = c, E_IJ = s, E_JI = −s.
+#[inline(always)]
+fn congruence_plane<const I: usize, const J: usize>(a: &mut Matrix3<f64>, c: f64, s: f64) {
     // A E: columns I and J mix.
     for m in 0..3 {
         let (ai, aj) = (a[(m, I)], a[(m, J)]);
-        b[(m, I)] = c * ai - s * aj;
-        b[(m, J)] = s * ai + c * aj;
+        a[(m, I)] = c * ai - s * aj;
+        a[(m, J)] = s * ai + c * aj;
     }
     // Eᵀ (A E): rows I and J mix the same way.
-    let mut out = b;
     for n in 0..3 {
-        let (bi, bj) = (b[(I, n)], b[(J, n)]);
-        out[(I, n)] = c * bi - s * bj;
-        out[(J, n)] = s * bi + c * bj;
+        let (bi, bj) = (a[(I, n)], a[(J, n)]);
+        a[(I, n)] = c * bi - s * bj;
+        a[(J, n)] = s * bi + c * bj;
     }
-    out
+}
+
+/// [`congruence_plane`] for a symmetric A (K the axis the rotation keeps): the K row mixes as a
+/// vector, the (I, J) block as a 2×2 congruence; the result is mirrored, so exactly symmetric.
+#[inline(always)]
+fn congruence_sym_plane<const I: usize, const J: usize, const K: usize>(
+    a: &mut Matrix3<f64>,
+    c: f64,
+    s: f64,
+) {
+    let (aki, akj) = (a[(K, I)], a[(K, J)]);
+    let ki = c * aki - s * akj;
+    let kj = s * aki + c * akj;
+    let (aii, aij, ajj) = (a[(I, I)], a[(I, J)], a[(J, J)]);
+    // Rows: (c, −s)·(·) and (s, c)·(·) of the columns mixed the same way.
+    let (bii, bij) = (c * aii - s * aij, s * aii + c * aij);
+    let (bji, bjj) = (c * aij - s * ajj, s * aij + c * ajj);
+    let ii = c * bii - s * bji;
+    let ij = c * bij - s * bjj;
+    let jj = s * bij + c * bjj;
+    a[(K, I)] = ki;
+    a[(I, K)] = ki;
+    a[(K, J)] = kj;
+    a[(J, K)] = kj;
+    a[(I, I)] = ii;
+    a[(I, J)] = ij;
+    a[(J, I)] = ij;
+    a[(J, J)] = jj;
 }
 
 impl Add for ArticulatedInertia {
@@ -403,6 +487,37 @@ mod tests {
                 let e = Transform::rotation_about(axis, theta).rot;
                 let fast = i.rotated_axis(k, theta.cos(), theta.sin());
                 assert!((fast.to_matrix6() - i.rotated(&e).to_matrix6()).norm() < 1e-14);
+            }
+        }
+    }
+
+    #[test]
+    fn axis_shift_matches_the_general_shift() {
+        let mut i = RigidInertia::slender_rod(
+            1.3,
+            Vector3::new(0.1, 0.2, 0.0),
+            Vector3::new(2.0, 0.3, -0.1),
+        )
+        .to_articulated();
+        // An articulated inertia with a general H and M (a projection of a rigid one).
+        i.sub_outer(
+            &ForceVec {
+                ang: Vector3::new(0.2, -0.1, 0.3),
+                lin: Vector3::new(0.05, 0.4, -0.2),
+            },
+            0.7,
+        );
+        for k in 0..3 {
+            for rho in [0.35, -1.2] {
+                let mut r = Vector3::zeros();
+                r[k] = rho;
+                let mut fast = i;
+                fast.shift_axis(k, rho);
+                let expect = i.shifted(&r).to_matrix6();
+                assert!((fast.to_matrix6() - expect).norm() < 1e-13 * expect.norm());
+                let xm = x_matrix(&Transform::translation(r));
+                let direct = xm.transpose() * i.to_matrix6() * xm;
+                assert!((fast.to_matrix6() - direct).norm() < 1e-13 * direct.norm());
             }
         }
     }
