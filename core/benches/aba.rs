@@ -7,7 +7,7 @@ use nalgebra::{Matrix3, Vector3};
 use rotorlab::integrate::{Rk4, System};
 use rotorlab::multibody::{
     BodyId, BodySpec, JointParams, JointType, Model, ModelBuilder, MultibodySystem, WORLD,
-    forward_dynamics,
+    forward_dynamics, forward_kinematics,
 };
 use rotorlab::spatial::{RigidInertia, Transform};
 use std::hint::black_box;
@@ -190,6 +190,9 @@ fn bench(c: &mut Criterion) {
             )
             .expect("regular state")
         })
+    });
+    c.bench_function("forward_kinematics 24 dof", |b| {
+        b.iter(|| forward_kinematics(black_box(&model), &mut data, black_box(&q), black_box(&v)))
     });
     let mut sys = MultibodySystem::new(model);
     let x0 = sys.state(&q, &v);

@@ -67,6 +67,13 @@ pub(crate) fn check_lengths(
     Ok(())
 }
 
+/// True when every entry is finite; no early exit, so the loop vectorizes (the entry at fault is
+/// looked for only when this fails).
+#[inline]
+fn all_finite(x: &[f64]) -> bool {
+    !x.iter().fold(false, |bad, v| bad | !v.is_finite())
+}
+
 fn check_finite(
     model: &Model,
     name: &str,
@@ -125,6 +132,16 @@ fn rotate_rows<const I: usize, const J: usize>(m: &Matrix3<f64>, c: f64, s: f64)
         out[(J, n)] = -s * ra + c * rb;
     }
     out
+}
+
+/// E_J · M for E_J the joint rotation about e_K: rows I and J of M mix.
+#[inline(always)]
+fn rotate_rows_about<const K: usize>(m: &Matrix3<f64>, c: f64, s: f64) -> Matrix3<f64> {
+    match K {
+        0 => rotate_rows::<1, 2>(m, c, s),
+        1 => rotate_rows::<2, 0>(m, c, s),
+        _ => rotate_rows::<0, 1>(m, c, s),
+    }
 }
 
 /// E v for the rotation about e_k with E_II = E_JJ = c, E_IJ = s, E_JI = −s.
@@ -241,7 +258,7 @@ impl<'a> UpRotation<'a> {
 /// Position and velocity stages: x_up, world transforms, body velocities v, velocity-product
 /// accelerations c and body-axis gravity. `q`: nq entries, `v`: nv entries (panics on other lengths).
 pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) {
-    for i in 1..model.n_bodies() {
+    for &i in &model.by_depth {
         if let (Kind::Revolute(_), Some((k, sign))) = (model.kinds[i], model.axis_index[i]) {
             match k {
                 0 => revolute_kinematics::<0>(model, data, q, v, i, sign),
@@ -287,12 +304,7 @@ fn revolute_kinematics<const K: usize>(
     let s = sign * sn;
     data.joint_cs[i] = (c, s);
     let place = &model.placements[i];
-    let rows = |m: &Matrix3<f64>| match k {
-        0 => rotate_rows::<1, 2>(m, c, s),
-        1 => rotate_rows::<2, 0>(m, c, s),
-        _ => rotate_rows::<0, 1>(m, c, s),
-    };
-    let rot = rows(&place.rot);
+    let rot = rotate_rows_about::<K>(&place.rot, c, s);
     let w = sign * v[model.v_start[i]];
     let (x_world, vi) = if p == WORLD {
         let mut ang = Vector3::zeros();
@@ -311,8 +323,8 @@ fn revolute_kinematics<const K: usize>(
         let xw_p = &data.x_world[p];
         // E_up E_world(p) = E_J (E_T E_world(p)): a placement without rotation leaves only E_J.
         let world_rot = match model.place_rot[i] {
-            RotKind::Identity => rows(&xw_p.rot),
-            _ => rows(&(place.rot * xw_p.rot)),
+            RotKind::Identity => rotate_rows_about::<K>(&xw_p.rot, c, s),
+            _ => rotate_rows_about::<K>(&(place.rot * xw_p.rot), c, s),
         };
         let world_trans = match model.place_shift[i] {
             ShiftKind::None => xw_p.trans,
@@ -461,6 +473,10 @@ fn check_inputs(
     tau: &[f64],
 ) -> Result<(), DynamicsError> {
     check_lengths(model, q, v, Some(tau))?;
+    if all_finite(q) && all_finite(v) && all_finite(tau) && data.f_ext.iter().all(|f| f.is_finite())
+    {
+        return Ok(());
+    }
     check_finite(model, "q", q, &model.q_owner)?;
     check_finite(model, "v", v, &model.v_owner)?;
     check_finite(model, "tau", tau, &model.v_owner)?;
@@ -494,7 +510,8 @@ fn articulated_body(
     }
 
     // Pass 2 (leaves to root): articulated inertias and bias forces.
-    for i in (1..n).rev() {
+    // Deepest bodies first (children before parents), a parent's children by decreasing index.
+    for &i in model.by_depth.iter().rev() {
         let p = model.parents[i];
         let vi = model.v_start[i];
         if let (Kind::Revolute(_), Some((k, sign))) = (model.kinds[i], model.axis_index[i]) {
@@ -587,7 +604,7 @@ fn articulated_body(
         ang: Vector3::zeros(),
         lin: -model.gravity,
     };
-    for i in 1..n {
+    for &i in &model.by_depth {
         let p = model.parents[i];
         let vi = model.v_start[i];
         if let (Kind::Revolute(_), Some((k, sign))) = (model.kinds[i], model.axis_index[i]) {
@@ -624,6 +641,9 @@ fn articulated_body(
             }
             Kind::Fixed | Kind::World => a_in,
         };
+    }
+    if all_finite(&data.qdd) {
+        return Ok(());
     }
     check_finite(model, "qdd", &data.qdd, &model.v_owner)
 }
@@ -666,20 +686,22 @@ fn revolute_about_axis<const K: usize>(
     }
     ia.sub_outer(&u_vec, d_inv);
     let pa = data.pa[i] + ia.mul_motion(&data.c[i]) + u_vec * (u * d_inv);
-    // X_upᵀ I X_up = X_Tᵀ (E_Jᵀ I E_J) X_T: the joint rotation about ±e_k first.
+    // X_up = rot(E_J) xlt(E_T r) rot(E_T): X_upᵀ I X_up turns I by the joint rotation about ±e_k,
+    // shifts it by the offset in joint axes (along an axis for a hinge offset), then turns it by
+    // the placement's rotation.
     let (c, s) = data.joint_cs[i];
     ia.rotate_axis(k, c, s);
+    match model.place_shift[i] {
+        ShiftKind::None => {}
+        ShiftKind::Axis(k2, rho) => ia.shift_axis(k2, rho),
+        ShiftKind::General => ia.shift(&model.place_trans_joint[i]),
+    }
     match model.place_rot[i] {
         RotKind::Identity => {}
         RotKind::Axis(k2, c2, s2) => ia.rotate_axis(k2, c2, s2),
         RotKind::General => *ia = ia.rotated(&model.placements[i].rot),
     }
     let place = &model.placements[i];
-    match model.place_shift[i] {
-        ShiftKind::None => {}
-        ShiftKind::Axis(k2, rho) => ia.shift_axis(k2, rho),
-        ShiftKind::General => ia.shift(&place.trans),
-    }
     head[p] += *ia;
     let up = UpRotation::new(model, i, k, (c, s));
     let pa_p = up.inv_apply_force(&place.trans, model.place_shift[i], &pa);

@@ -237,8 +237,11 @@ pub(crate) enum ShiftKind {
 }
 
 impl ShiftKind {
+    /// Entries within 1e-15 of |r| count as zero: a rotated offset such as (cos ψ, sin ψ, 0) e
+    /// at ψ = 90° carries a rounding residue (6e-17 e) that is not a model's intent.
     fn classify(r: &Vector3<f64>) -> ShiftKind {
-        let nonzero: Vec<usize> = (0..3).filter(|&k| r[k] != 0.0).collect();
+        let tol = 1e-15 * r.norm();
+        let nonzero: Vec<usize> = (0..3).filter(|&k| r[k].abs() > tol).collect();
         match nonzero.as_slice() {
             [] => ShiftKind::None,
             [k] => ShiftKind::Axis(*k, r[*k]),
@@ -277,8 +280,16 @@ pub struct Model {
     pub(crate) axis_index: Vec<Option<(usize, f64)>>,
     /// Classification of each placement rotation.
     pub(crate) place_rot: Vec<RotKind>,
-    /// Classification of each placement translation.
+    /// Classification of each placement translation r written in the joint frame, E r: a hinge
+    /// offset is along a body axis there however the hinge is turned on its parent (X_T = rot(E)
+    /// xlt(r) = xlt(E r) rot(E)).
     pub(crate) place_shift: Vec<ShiftKind>,
+    /// Each placement translation in the joint frame, E r, m.
+    pub(crate) place_trans_joint: Vec<Vector3<f64>>,
+    /// The bodies (world excluded) by increasing depth in the tree, by increasing index within a
+    /// depth: every parent before its children, and bodies next to each other in the order are
+    /// rarely parent and child, so the passes' successive bodies do not wait on each other.
+    pub(crate) by_depth: Vec<BodyId>,
     pub(crate) nq: usize,
     pub(crate) nv: usize,
     pub(crate) gravity: Vector3<f64>,
@@ -426,6 +437,8 @@ impl ModelBuilder {
             axis_index: Vec::with_capacity(n),
             place_rot: Vec::with_capacity(n),
             place_shift: Vec::with_capacity(n),
+            place_trans_joint: Vec::with_capacity(n),
+            by_depth: Vec::with_capacity(n),
             nq: 0,
             nv: 0,
             gravity: self.gravity,
@@ -443,6 +456,7 @@ impl ModelBuilder {
         m.axis_index.push(None);
         m.place_rot.push(RotKind::Identity);
         m.place_shift.push(ShiftKind::None);
+        m.place_trans_joint.push(Vector3::zeros());
         for (k, b) in self.bodies.into_iter().enumerate() {
             let id = k + 1;
             let kind = match &b.joint {
@@ -462,7 +476,9 @@ impl ModelBuilder {
                 _ => None,
             });
             m.place_rot.push(RotKind::classify(&b.placement.rot));
-            m.place_shift.push(ShiftKind::classify(&b.placement.trans));
+            let trans_joint = b.placement.rot * b.placement.trans;
+            m.place_shift.push(ShiftKind::classify(&trans_joint));
+            m.place_trans_joint.push(trans_joint);
             m.names.push(b.name);
             m.parents.push(b.parent);
             m.joints.push(b.joint);
@@ -472,6 +488,12 @@ impl ModelBuilder {
             m.inertias6.push(b.inertia.to_articulated());
             m.inertias.push(b.inertia);
         }
+        let mut depth = vec![0usize; n];
+        for i in 1..n {
+            depth[i] = depth[m.parents[i]] + 1;
+        }
+        m.by_depth = (1..n).collect();
+        m.by_depth.sort_by_key(|&i| (depth[i], i));
         Ok(m)
     }
 }
