@@ -321,10 +321,18 @@ fn revolute_kinematics<const K: usize>(
         )
     } else {
         let xw_p = &data.x_world[p];
-        // E_up E_world(p) = E_J (E_T E_world(p)): a placement without rotation leaves only E_J.
+        // E_up E_world(p) = E_J (E_T E_world(p)): each factor about a coordinate axis mixes two rows.
         let world_rot = match model.place_rot[i] {
             RotKind::Identity => rotate_rows_about::<K>(&xw_p.rot, c, s),
-            _ => rotate_rows_about::<K>(&(place.rot * xw_p.rot), c, s),
+            RotKind::Axis(k2, c2, s2) => {
+                let placed = match k2 {
+                    0 => rotate_rows::<1, 2>(&xw_p.rot, c2, s2),
+                    1 => rotate_rows::<2, 0>(&xw_p.rot, c2, s2),
+                    _ => rotate_rows::<0, 1>(&xw_p.rot, c2, s2),
+                };
+                rotate_rows_about::<K>(&placed, c, s)
+            }
+            RotKind::General => rotate_rows_about::<K>(&(place.rot * xw_p.rot), c, s),
         };
         let world_trans = match model.place_shift[i] {
             ShiftKind::None => xw_p.trans,

@@ -161,3 +161,36 @@ fn floating_chain_with_prismatic_and_fixed_matches_crba() {
         check_aba_against_crba(&model, seed, 1e-11);
     }
 }
+
+#[test]
+fn bodies_by_depth_put_every_parent_first_and_keep_siblings_in_order() {
+    let model = helicopter_tree();
+    let order = &model.by_depth;
+    assert_eq!(order.len(), model.n_bodies() - 1);
+    let position = |b: usize| {
+        order
+            .iter()
+            .position(|&x| x == b)
+            .expect("every body is in the order")
+    };
+    let depth = |mut b: usize| {
+        let mut d = 0;
+        while b != WORLD {
+            b = model.parent(b);
+            d += 1;
+        }
+        d
+    };
+    for i in 1..model.n_bodies() {
+        let p = model.parent(i);
+        if p != WORLD {
+            assert!(position(p) < position(i), "parent {p} after child {i}");
+        }
+    }
+    for w in order.windows(2) {
+        // By depth, then by index: siblings (one depth) keep their order, so sums into a parent
+        // are taken in the same order as a loop over the indices.
+        assert!((depth(w[0]), w[0]) < (depth(w[1]), w[1]));
+    }
+    assert_eq!(depth(order[0]), 1);
+}
