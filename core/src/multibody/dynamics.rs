@@ -514,7 +514,12 @@ fn articulated_body(
     for i in 1..n {
         let vi = data.v[i];
         data.ia[i] = model.inertias6[i];
-        data.pa[i] = vi.cross_force(&model.inertias[i].mul_motion(&vi)) - data.f_ext[i];
+        data.pa[i] = if model.massless[i] {
+            // A massless link (a hinge between hinges): v ×* I v is zero.
+            -data.f_ext[i]
+        } else {
+            vi.cross_force(&model.inertias[i].mul_motion(&vi)) - data.f_ext[i]
+        };
     }
 
     // Pass 2 (leaves to root): articulated inertias and bias forces.

@@ -268,6 +268,8 @@ pub struct Model {
     pub(crate) params: Vec<JointParams>,
     pub(crate) placements: Vec<Transform>,
     pub(crate) inertias: Vec<RigidInertia>,
+    /// Whether each body has no mass and no rotational inertia (a link between hinges).
+    pub(crate) massless: Vec<bool>,
     /// The rigid inertias as 6×6 block inertias (precomputed for ABA).
     pub(crate) inertias6: Vec<ArticulatedInertia>,
     pub(crate) q_start: Vec<usize>,
@@ -430,6 +432,7 @@ impl ModelBuilder {
             placements: Vec::with_capacity(n),
             inertias: Vec::with_capacity(n),
             inertias6: Vec::with_capacity(n),
+            massless: Vec::with_capacity(n),
             q_start: Vec::with_capacity(n),
             v_start: Vec::with_capacity(n),
             v_owner: Vec::new(),
@@ -451,6 +454,7 @@ impl ModelBuilder {
         m.placements.push(Transform::identity());
         m.inertias.push(RigidInertia::zero());
         m.inertias6.push(ArticulatedInertia::zero());
+        m.massless.push(true);
         m.q_start.push(0);
         m.v_start.push(0);
         m.axis_index.push(None);
@@ -485,6 +489,7 @@ impl ModelBuilder {
             m.kinds.push(kind);
             m.params.push(b.joint_params);
             m.placements.push(b.placement);
+            m.massless.push(b.inertia == RigidInertia::zero());
             m.inertias6.push(b.inertia.to_articulated());
             m.inertias.push(b.inertia);
         }
