@@ -25,7 +25,8 @@ pub struct Data {
     pub(crate) c: Vec<MotionVec>,
     /// `a[i]`: spatial acceleration of body i plus the base's fictitious −g (so gravity enters ABA as a base acceleration).
     pub(crate) a: Vec<MotionVec>,
-    /// `ia[i]`: articulated-body inertia.
+    /// `ia[i]`: articulated-body inertia (scratch: after `forward_dynamics`, a revolute joint
+    /// about a body axis leaves its projected inertia in its parent's axes here).
     pub(crate) ia: Vec<ArticulatedInertia>,
     /// `pa[i]`: articulated bias force.
     pub(crate) pa: Vec<ForceVec>,

@@ -237,13 +237,17 @@ pub(crate) enum ShiftKind {
 }
 
 impl ShiftKind {
-    /// Entries within 1e-15 of |r| count as zero: a rotated offset such as (cos ψ, sin ψ, 0) e
-    /// at ψ = 90° carries a rounding residue (6e-17 e) that is not a model's intent.
+    /// `None` only for r exactly zero (the passes then drop r, as `x_up` has it). Otherwise
+    /// entries within 1e-15 of the largest count as zero: a rotated offset such as
+    /// (cos ψ, sin ψ, 0) e at ψ = 90° carries a rounding residue (6e-17 e) that is not a model's
+    /// intent.
     fn classify(r: &Vector3<f64>) -> ShiftKind {
-        let tol = 1e-15 * r.norm();
+        if *r == Vector3::zeros() {
+            return ShiftKind::None;
+        }
+        let tol = 1e-15 * r.amax();
         let nonzero: Vec<usize> = (0..3).filter(|&k| r[k].abs() > tol).collect();
         match nonzero.as_slice() {
-            [] => ShiftKind::None,
             [k] => ShiftKind::Axis(*k, r[*k]),
             _ => ShiftKind::General,
         }

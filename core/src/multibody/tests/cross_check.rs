@@ -3,7 +3,7 @@
 
 use super::common::*;
 use crate::multibody::*;
-use crate::spatial::{RigidInertia, Transform};
+use crate::spatial::{MotionVec, RigidInertia, Transform};
 use nalgebra::{DMatrix, DVector, Vector3};
 
 fn check_aba_against_crba(model: &Model, seed: u64, tol: f64) {
@@ -193,4 +193,127 @@ fn bodies_by_depth_put_every_parent_first_and_keep_siblings_in_order() {
         assert!((depth(w[0]), w[0]) < (depth(w[1]), w[1]));
     }
     assert_eq!(depth(order[0]), 1);
+}
+
+/// A floating base with two hinge chains whose placements reach every case of the hinge path:
+/// joint axes ±e_x, ±e_y, ±e_z; placement rotations about e_x, e_y (a real angle) and general;
+/// offsets general, along an axis and none below another hinge; a massless link.
+fn hinge_cases_tree() -> Model {
+    let mut b = ModelBuilder::new(Vector3::new(0.0, 0.0, -G));
+    let base = b
+        .add_body(spec(
+            "base",
+            WORLD,
+            JointType::Free,
+            Transform::identity(),
+            lumpy(5.0, Vector3::new(0.1, -0.05, 0.02)),
+        ))
+        .unwrap();
+    let revolute = |axis: Vector3<f64>| JointType::Revolute { axis };
+    let a = b
+        .add_body(spec(
+            "a",
+            base,
+            revolute(-Vector3::z()),
+            Transform::rotation_about(Vector3::x(), 0.7)
+                * Transform::translation(Vector3::new(0.2, 0.1, 0.0)),
+            lumpy(1.2, Vector3::new(0.3, 0.02, -0.01)),
+        ))
+        .unwrap();
+    let bb = b
+        .add_body(spec(
+            "b",
+            a,
+            revolute(-Vector3::x()),
+            Transform::from_rotation_translation(
+                *nalgebra::Rotation3::from_euler_angles(0.3, -0.2, 0.5).matrix(),
+                Vector3::new(0.1, -0.2, 0.3),
+            ),
+            lumpy(0.8, Vector3::new(0.0, 0.25, 0.05)),
+        ))
+        .unwrap();
+    let c = b
+        .add_body(spec(
+            "c",
+            bb,
+            revolute(Vector3::y()),
+            Transform::rotation_about(Vector3::y(), 0.9),
+            lumpy(0.6, Vector3::new(0.1, 0.1, 0.2)),
+        ))
+        .unwrap();
+    let d = b
+        .add_body(spec(
+            "d_massless",
+            c,
+            revolute(Vector3::z()),
+            Transform::translation(Vector3::new(0.3, 0.0, 0.0)),
+            RigidInertia::zero(),
+        ))
+        .unwrap();
+    b.add_body(spec(
+        "e",
+        d,
+        revolute(Vector3::x()),
+        Transform::identity(),
+        lumpy(0.9, Vector3::new(0.4, 0.0, 0.03)),
+    ))
+    .unwrap();
+    b.add_body(spec(
+        "f",
+        base,
+        revolute(Vector3::x()),
+        Transform::translation(Vector3::new(0.0, 0.4, 0.0)),
+        lumpy(0.7, Vector3::new(0.0, 0.2, 0.1)),
+    ))
+    .unwrap();
+    b.build().unwrap()
+}
+
+#[test]
+fn every_hinge_path_case_matches_crba_and_the_general_kinematics() {
+    use crate::multibody::model::{RotKind, ShiftKind};
+    let model = hinge_cases_tree();
+    // The tree reaches the cases it is built for.
+    let id = |name| model.body_id(name).expect("a body of the tree");
+    assert!(matches!(model.place_rot[id("a")], RotKind::Axis(0, _, s) if s.abs() > 0.5));
+    assert_eq!(model.place_shift[id("a")], ShiftKind::General);
+    assert_eq!(model.place_rot[id("b")], RotKind::General);
+    assert!(matches!(model.place_rot[id("c")], RotKind::Axis(1, _, s) if s.abs() > 0.5));
+    assert_eq!(model.place_shift[id("c")], ShiftKind::None);
+    assert_eq!(model.place_shift[id("d_massless")], ShiftKind::Axis(0, 0.3));
+    assert!(model.massless[id("d_massless")]);
+    assert_eq!(model.place_shift[id("e")], ShiftKind::None);
+    for seed in [3, 17, 29] {
+        check_aba_against_crba(&model, seed, 1e-11);
+    }
+    // The kinematics of the hinge path against the general formulas: X_up = X_J(q) X_T,
+    // world transform X_up X_world(p), v = X_up v_p + S q̇, c = v ×m S q̇.
+    let (q, v) = sample_state(&model, 5);
+    let mut data = model.make_data();
+    forward_kinematics(&model, &mut data, &q, &v);
+    for i in 2..model.n_bodies() {
+        let p = model.parent(i);
+        let JointType::Revolute { axis } = *model.joint_type(i) else {
+            panic!("every body after the base is a hinge")
+        };
+        let (qi, vi) = (q[model.q_range(i).start], v[model.v_range(i).start]);
+        let x_up = Transform::rotation_about(axis, qi) * *model.placement(i);
+        let vj = MotionVec::new(axis * vi, Vector3::zeros());
+        let v_i = x_up.apply_motion(&data.v[p]) + vj;
+        let close = |a: &Transform, b: &Transform| {
+            (a.rot - b.rot).norm() < 1e-14 && (a.trans - b.trans).norm() < 1e-14
+        };
+        assert!(
+            close(&data.x_up[i], &x_up),
+            "x_up of {}",
+            model.body_name(i)
+        );
+        assert!(
+            close(&data.x_world[i], &(x_up * data.x_world[p])),
+            "x_world of {}",
+            model.body_name(i)
+        );
+        assert!((data.v[i].to_vector6() - v_i.to_vector6()).norm() < 1e-13);
+        assert!((data.c[i].to_vector6() - v_i.cross_motion(&vj).to_vector6()).norm() < 1e-13);
+    }
 }
