@@ -182,11 +182,30 @@ impl MbcTransform {
             });
         }
         let (l, ld) = self.tangent_maps(psi, omega);
-        let li = l
-            .clone()
-            .try_inverse()
-            .ok_or_else(|| AnalysisError::Unsupported("singular Coleman transform".into()))?;
+        let li = self.inverse_tangent_map(psi, omega);
         Ok(&li * (a * &l - ld))
+    }
+
+    /// L⁻¹ at azimuth ψ (rad) and rotor speed Ω (rad/s), in closed form (an LU inverse of L
+    /// cost about 7 % of a locus): with W = T⁻¹ (rows (1/N) [1; 2 cos nψ_k; 2 sin nψ_k; (−1)^k]),
+    /// z_pos = W x_pos and z_rate = W (x_rate − Ω T′ z_pos), as [`Self::to_mbc`] maps a vector.
+    pub fn inverse_tangent_map(&self, psi: f64, omega: f64) -> DMatrix<f64> {
+        let nb = self.n_blades;
+        let w = DMatrix::from_fn(nb, nb, |c, k| {
+            self.inverse_weight(self.kinds[c], psi, k) / nb as f64
+        });
+        let coupling = -omega * (&w * self.blade_matrix(psi, 1) * &w);
+        let mut li = DMatrix::identity(self.n, self.n);
+        for (_, pos, rate) in &self.groups {
+            for c in 0..nb {
+                for k in 0..nb {
+                    li[(pos[c], pos[k])] = w[(c, k)];
+                    li[(rate[c], rate[k])] = w[(c, k)];
+                    li[(rate[c], pos[k])] = coupling[(c, k)];
+                }
+            }
+        }
+        li
     }
 
     /// Maps a (complex) tangent vector x in blade coordinates to z = L⁻¹ x in multi-blade

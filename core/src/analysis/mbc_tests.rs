@@ -45,6 +45,21 @@ fn coleman_det(sys: &ColemanRotor, s: C64) -> (C64, f64) {
     (ph * pb - coupling, ph.norm() * pb.norm() + coupling.norm())
 }
 
+/// The closed-form inverse of the tangent map is L's inverse at any azimuth and speed (the
+/// rates' column block −T⁻¹ Ω T′ T⁻¹ included).
+#[test]
+fn inverse_tangent_map_inverts_the_tangent_map() {
+    let sys = ColemanRotor::hammond_like(20.0, 4000.0);
+    let t = MbcTransform::new(&sys.dofs(), sys.tangent_len(), 0).unwrap();
+    for (psi, omega) in [(0.0, 20.0), (0.7, 20.0), (2.9, 44.4), (-1.3, 5.0)] {
+        let (l, _) = t.tangent_maps(psi, omega);
+        let li = t.inverse_tangent_map(psi, omega);
+        let eye = DMatrix::<f64>::identity(l.nrows(), l.ncols());
+        assert!((&li * &l - &eye).amax() < 1e-13, "L⁻¹ L at ψ = {psi}");
+        assert!((&l * &li - &eye).amax() < 1e-13, "L L⁻¹ at ψ = {psi}");
+    }
+}
+
 /// A(ψ) in blade coordinates is periodic; in multi-blade coordinates it is constant.
 #[test]
 fn mbc_of_isotropic_rotor_is_time_invariant() {
