@@ -187,13 +187,11 @@ impl MbcTransform {
     }
 
     /// L⁻¹ at azimuth ψ (rad) and rotor speed Ω (rad/s), in closed form (an LU inverse of L
-    /// cost about 7 % of a locus): with W = T⁻¹ (rows (1/N) [1; 2 cos nψ_k; 2 sin nψ_k; (−1)^k]),
+    /// cost about 7 % of a locus): with W = T⁻¹ ([`Self::inverse_blade_matrix`]),
     /// z_pos = W x_pos and z_rate = W (x_rate − Ω T′ z_pos), as [`Self::to_mbc`] maps a vector.
     pub fn inverse_tangent_map(&self, psi: f64, omega: f64) -> DMatrix<f64> {
         let nb = self.n_blades;
-        let w = DMatrix::from_fn(nb, nb, |c, k| {
-            self.inverse_weight(self.kinds[c], psi, k) / nb as f64
-        });
+        let w = self.inverse_blade_matrix(psi);
         let coupling = -omega * (&w * self.blade_matrix(psi, 1) * &w);
         let mut li = DMatrix::identity(self.n, self.n);
         for (_, pos, rate) in &self.groups {
@@ -211,38 +209,32 @@ impl MbcTransform {
     /// Maps a (complex) tangent vector x in blade coordinates to z = L⁻¹ x in multi-blade
     /// coordinates at azimuth ψ and rotor speed Ω.
     pub fn to_mbc(&self, x: &[C64], psi: f64, omega: f64) -> Vec<C64> {
-        let nb = self.n_blades as f64;
+        let nb = self.n_blades;
+        let w = self.inverse_blade_matrix(psi);
+        let t1 = self.blade_matrix(psi, 1);
         let mut z = x.to_vec();
         for (_, pos, rate) in &self.groups {
-            // T⁻¹ = (1/N) [1; 2cos; 2sin; (−1)^k] rows; positions first, then rates use
-            // ż = T⁻¹ (q̇ − Ω T′ z).
-            let mut zp = vec![C64::new(0.0, 0.0); self.n_blades];
-            for (c, kind) in self.kinds.iter().enumerate() {
-                let mut acc = C64::new(0.0, 0.0);
-                for k in 0..self.n_blades {
-                    acc += x[pos[k]] * self.inverse_weight(*kind, psi, k);
-                }
-                zp[c] = acc / nb;
-            }
-            let t1 = self.blade_matrix(psi, 1);
-            let mut corr = vec![C64::new(0.0, 0.0); self.n_blades];
-            for k in 0..self.n_blades {
-                let mut acc = x[rate[k]];
-                for c in 0..self.n_blades {
-                    acc -= zp[c] * (omega * t1[(k, c)]);
-                }
-                corr[k] = acc;
-            }
-            for (c, kind) in self.kinds.iter().enumerate() {
-                let mut acc = C64::new(0.0, 0.0);
-                for k in 0..self.n_blades {
-                    acc += corr[k] * self.inverse_weight(*kind, psi, k);
-                }
+            // Positions z = W q, then rates ż = W (q̇ − Ω T′ z).
+            let zp: Vec<C64> = (0..nb)
+                .map(|c| (0..nb).map(|k| x[pos[k]] * w[(c, k)]).sum())
+                .collect();
+            let corr: Vec<C64> = (0..nb)
+                .map(|k| x[rate[k]] - (0..nb).map(|c| zp[c] * (omega * t1[(k, c)])).sum::<C64>())
+                .collect();
+            for c in 0..nb {
                 z[pos[c]] = zp[c];
-                z[rate[c]] = acc / nb;
+                z[rate[c]] = (0..nb).map(|k| corr[k] * w[(c, k)]).sum();
             }
         }
         z
+    }
+
+    /// W = T(ψ)⁻¹, N×N (MBC row, blade column): (1/N) [1; 2 cos nψ_k; 2 sin nψ_k; (−1)^k].
+    fn inverse_blade_matrix(&self, psi: f64) -> DMatrix<f64> {
+        let nb = self.n_blades;
+        DMatrix::from_fn(nb, nb, |c, k| {
+            self.inverse_weight(self.kinds[c], psi, k) / nb as f64
+        })
     }
 
     fn inverse_weight(&self, kind: MbcKind, psi: f64, k: usize) -> f64 {

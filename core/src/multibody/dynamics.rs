@@ -134,10 +134,11 @@ fn rotate_rows<const I: usize, const J: usize>(m: &Matrix3<f64>, c: f64, s: f64)
     out
 }
 
-/// E_J · M for E_J the joint rotation about e_K: rows I and J of M mix.
+/// E · M for E the rotation about e_k of [`rotate_about_axis`]: rows I and J of M mix (the
+/// match folds away where k is a constant).
 #[inline(always)]
-fn rotate_rows_about<const K: usize>(m: &Matrix3<f64>, c: f64, s: f64) -> Matrix3<f64> {
-    match K {
+fn rotate_rows_about(m: &Matrix3<f64>, k: usize, c: f64, s: f64) -> Matrix3<f64> {
+    match k {
         0 => rotate_rows::<1, 2>(m, c, s),
         1 => rotate_rows::<2, 0>(m, c, s),
         _ => rotate_rows::<0, 1>(m, c, s),
@@ -304,7 +305,7 @@ fn revolute_kinematics<const K: usize>(
     let s = sign * sn;
     data.joint_cs[i] = (c, s);
     let place = &model.placements[i];
-    let rot = rotate_rows_about::<K>(&place.rot, c, s);
+    let rot = rotate_rows_about(&place.rot, k, c, s);
     let w = sign * v[model.v_start[i]];
     let (x_world, vi) = if p == WORLD {
         let mut ang = Vector3::zeros();
@@ -323,16 +324,11 @@ fn revolute_kinematics<const K: usize>(
         let xw_p = &data.x_world[p];
         // E_up E_world(p) = E_J (E_T E_world(p)): each factor about a coordinate axis mixes two rows.
         let world_rot = match model.place_rot[i] {
-            RotKind::Identity => rotate_rows_about::<K>(&xw_p.rot, c, s),
+            RotKind::Identity => rotate_rows_about(&xw_p.rot, k, c, s),
             RotKind::Axis(k2, c2, s2) => {
-                let placed = match k2 {
-                    0 => rotate_rows::<1, 2>(&xw_p.rot, c2, s2),
-                    1 => rotate_rows::<2, 0>(&xw_p.rot, c2, s2),
-                    _ => rotate_rows::<0, 1>(&xw_p.rot, c2, s2),
-                };
-                rotate_rows_about::<K>(&placed, c, s)
+                rotate_rows_about(&rotate_rows_about(&xw_p.rot, k2, c2, s2), k, c, s)
             }
-            RotKind::General => rotate_rows_about::<K>(&(place.rot * xw_p.rot), c, s),
+            RotKind::General => rotate_rows_about(&(place.rot * xw_p.rot), k, c, s),
         };
         let world_trans = match model.place_shift[i] {
             ShiftKind::None => xw_p.trans,

@@ -198,7 +198,7 @@ pub(crate) enum Kind {
 pub(crate) enum RotKind {
     /// E = 1.
     Identity,
-    /// A rotation about coordinate axis k with E_ii = E_jj = c, E_ij = s (see `ArticulatedInertia::rotated_axis`).
+    /// A rotation about coordinate axis k with E_ii = E_jj = c, E_ij = s (see `ArticulatedInertia::rotate_axis`).
     Axis(usize, f64, f64),
     /// Any other rotation.
     General,

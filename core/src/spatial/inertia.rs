@@ -216,17 +216,10 @@ impl ArticulatedInertia {
         }
     }
 
-    /// As [`ArticulatedInertia::rotated`] for E a rotation about coordinate axis `k` (0, 1, 2):
-    /// in the plane (i, j) = (k+1, k+2) mod 3, E = [[c, s], [−s, c]] (c = cos θ, s = sin θ for
-    /// a frame rotated by θ about +e_k). About a quarter of the multiplications of the general case.
-    #[inline]
-    pub fn rotated_axis(&self, k: usize, c: f64, s: f64) -> ArticulatedInertia {
-        let mut out = *self;
-        out.rotate_axis(k, c, s);
-        out
-    }
-
-    /// [`ArticulatedInertia::rotated_axis`] in place.
+    /// [`ArticulatedInertia::rotated`] in place for E a rotation about coordinate axis `k`
+    /// (0, 1, 2): in the plane (i, j) = (k+1, k+2) mod 3, E = [[c, s], [−s, c]] (c = cos θ,
+    /// s = sin θ for a frame rotated by θ about +e_k). About a quarter of the multiplications of
+    /// the general case.
     #[inline(always)]
     pub fn rotate_axis(&mut self, k: usize, c: f64, s: f64) {
         match k {
@@ -485,7 +478,8 @@ mod tests {
         {
             for theta in [0.3, -1.7] {
                 let e = Transform::rotation_about(axis, theta).rot;
-                let fast = i.rotated_axis(k, theta.cos(), theta.sin());
+                let mut fast = i;
+                fast.rotate_axis(k, theta.cos(), theta.sin());
                 assert!((fast.to_matrix6() - i.rotated(&e).to_matrix6()).norm() < 1e-14);
             }
         }
