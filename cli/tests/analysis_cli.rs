@@ -107,6 +107,69 @@ fn locus_json_is_a_list_of_param_points() {
 }
 
 #[test]
+fn locus_json_normalized_by_the_rotor_speed() {
+    let args = |normalize: bool| {
+        let mut a = vec![
+            "locus",
+            "hammond-gr",
+            "--param",
+            "rotor.speed.omega_set",
+            "--from",
+            "0",
+            "--to",
+            "20",
+            "--steps",
+            "2",
+            "--json",
+        ];
+        if normalize {
+            a.push("--normalize");
+        }
+        json(&rotorlab(&a))
+    };
+    let plain = args(false);
+    for p in plain.as_array().unwrap() {
+        for m in p["modes"].as_array().unwrap() {
+            assert!(
+                m.get("re_norm").is_none() && m.get("im_norm").is_none(),
+                "{m}"
+            );
+        }
+    }
+    let v = args(true);
+    let points = v.as_array().unwrap();
+    assert_eq!(points.len(), 2);
+    for p in points {
+        let omega = p["omega"].as_f64().unwrap();
+        for m in p["modes"].as_array().unwrap() {
+            if omega == 0.0 {
+                assert!(m["re_norm"].is_null() && m["im_norm"].is_null(), "{m}");
+            } else {
+                let re = m["re"].as_f64().unwrap();
+                let im = m["im"].as_f64().unwrap();
+                assert_eq!(m["re_norm"].as_f64().unwrap(), re / omega, "{m}");
+                assert_eq!(m["im_norm"].as_f64().unwrap(), im / omega, "{m}");
+            }
+        }
+    }
+    assert_eq!(points[0]["omega"].as_f64().unwrap(), 0.0);
+    assert_eq!(points[1]["omega"].as_f64().unwrap(), 20.0);
+    // Apart from the two added fields, the modes are those of the plain output.
+    let strip = |v: &serde_json::Value| {
+        let mut v = v.clone();
+        for p in v.as_array_mut().unwrap() {
+            for m in p["modes"].as_array_mut().unwrap() {
+                let o = m.as_object_mut().unwrap();
+                o.remove("re_norm");
+                o.remove("im_norm");
+            }
+        }
+        v
+    };
+    assert_eq!(strip(&v), plain);
+}
+
+#[test]
 fn stability_json_and_the_damper_effect() {
     let nominal = json(&rotorlab(&[
         "stability",

@@ -5,8 +5,8 @@
 use super::args::{ScenarioArgs, parse_at};
 use super::linearize::FrameArg;
 use clap::Args;
-use rotorlab::analysis::{LocusPoint, Spacing, SweepSpec, scenario_locus};
-use serde_json::{Value, json};
+use rotorlab::analysis::{LocusPoint, Mode, Spacing, SweepSpec, scenario_locus};
+use serde::Serialize;
 use std::fmt::Write as _;
 
 /// Arguments of `rotorlab locus`.
@@ -47,25 +47,54 @@ pub struct LocusArgs {
     pub csv: bool,
 }
 
-fn to_json(points: &[LocusPoint], normalize: bool) -> Result<Value, String> {
-    let mut v = serde_json::to_value(points).map_err(|e| e.to_string())?;
-    if normalize && let Value::Array(list) = &mut v {
-        for (p, jp) in points.iter().zip(list.iter_mut()) {
+/// One mode of the JSON output: the mode's fields and, with `--normalize`, σ/Ω and ω/Ω
+/// (`null` when Ω = 0).
+#[derive(Serialize)]
+struct ModeOut<'a> {
+    #[serde(flatten)]
+    mode: &'a Mode,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    re_norm: Option<Option<f64>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    im_norm: Option<Option<f64>>,
+}
+
+/// One point of the JSON output: the fields of a [`LocusPoint`], its modes as [`ModeOut`].
+#[derive(Serialize)]
+struct PointOut<'a> {
+    param: f64,
+    omega: f64,
+    modes: Vec<ModeOut<'a>>,
+}
+
+/// The locus as pretty-printed JSON, serialized straight from the points (a tree of
+/// `serde_json::Value`s cost a third of a 200-point run of the 58-state model).
+fn to_json(points: &[LocusPoint], normalize: bool) -> Result<String, String> {
+    let out: Vec<PointOut> = points
+        .iter()
+        .map(|p| {
             let norm = p.normalized();
-            if let Some(Value::Array(modes)) = jp.get_mut("modes") {
-                for (k, m) in modes.iter_mut().enumerate() {
-                    let (re, im) = norm.as_ref().map_or((Value::Null, Value::Null), |n| {
-                        (json!(n[k].0), json!(n[k].1))
-                    });
-                    if let Value::Object(o) = m {
-                        o.insert("re_norm".into(), re);
-                        o.insert("im_norm".into(), im);
+            let modes = p
+                .modes
+                .iter()
+                .enumerate()
+                .map(|(k, mode)| {
+                    let n = norm.as_ref().map(|n| n[k]);
+                    ModeOut {
+                        mode,
+                        re_norm: normalize.then(|| n.map(|n| n.0)),
+                        im_norm: normalize.then(|| n.map(|n| n.1)),
                     }
-                }
+                })
+                .collect();
+            PointOut {
+                param: p.param,
+                omega: p.omega,
+                modes,
             }
-        }
-    }
-    Ok(v)
+        })
+        .collect();
+    serde_json::to_string_pretty(&out).map_err(|e| e.to_string())
 }
 
 /// CSV of a locus (one row per point and branch).
@@ -119,11 +148,7 @@ pub fn run(args: &LocusArgs) -> Result<(), String> {
     if args.csv {
         out_raw!("{}", to_csv(&points, args.normalize));
     } else if args.json {
-        out!(
-            "{}",
-            serde_json::to_string_pretty(&to_json(&points, args.normalize)?)
-                .map_err(|e| e.to_string())?
-        );
+        out!("{}", to_json(&points, args.normalize)?);
     } else {
         for p in &points {
             out!("{} = {}", args.param, p.param);
