@@ -149,7 +149,10 @@ mod tests {
         })
     }
 
-    const FULL: &[(&str, &str)] = &[
+    /// `key = value` settings of a preset.
+    type Settings = &'static [(&'static str, &'static str)];
+
+    const FULL: Settings = &[
         ("rotor.flap.mode", "free"),
         ("rotor.lag.mode", "free"),
         ("rotor.feather.mode", "free"),
@@ -163,7 +166,7 @@ mod tests {
     /// ground-resonance hub, from the initial state and from equilibrium, in every frame.
     #[test]
     fn live_rotor_speed_gives_the_rebuilt_points() {
-        let cases: [(&str, &[(&str, &str)], OperatingPoint); 5] = [
+        let cases: [(&str, Settings, OperatingPoint); 5] = [
             ("seed-spinup", FULL, OperatingPoint::Initial),
             ("seed-spinup", &[], OperatingPoint::Equilibrium),
             ("hammond-gr", &[], OperatingPoint::Equilibrium),
