@@ -9,10 +9,11 @@
 //! minimized over one-to-one assignments (Hungarian algorithm).
 
 use super::assignment::min_cost_assignment;
-use super::parallel::map_ordered;
+use super::parallel::for_each_ordered;
 use super::{AnalysisError, C64, DofInfo, Mode, eigen_decomposition, modes::mode_from_eigenvector};
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 
 /// How the parameter values are spaced.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -151,7 +152,7 @@ pub struct LocusSweep<F> {
     spec: SweepSpec,
     values: Vec<f64>,
     next: usize,
-    model: F,
+    model: Arc<F>,
     prev: Option<(Vec<C64>, DMatrix<C64>)>,
     points: Vec<LocusPoint>,
     n: Option<usize>,
@@ -165,9 +166,9 @@ struct Evaluated {
     modes: Vec<Mode>,
 }
 
-/// Parameter values evaluated together by [`LocusSweep::finish`] before they are tracked: a
-/// bound on the memory held (each holds A and its eigenvectors, 80 KiB at 58 states).
-const PARALLEL_BATCH: usize = 64;
+/// The most parameter values [`LocusSweep::finish`] evaluates ahead of the one it tracks: a
+/// bound on the memory held (each holds its eigenvectors and modes, about 80 KiB at 58 states).
+const PARALLEL_WINDOW: usize = 64;
 
 /// The model, eigen-decomposition and labeled modes at `value`.
 fn evaluate<F: Fn(f64) -> Result<LocusModel, AnalysisError>>(
@@ -203,7 +204,7 @@ impl<F: Fn(f64) -> Result<LocusModel, AnalysisError> + Sync> LocusSweep<F> {
             spec,
             values,
             next: 0,
-            model,
+            model: Arc::new(model),
             prev: None,
             points: Vec::new(),
             n: None,
@@ -240,7 +241,7 @@ impl<F: Fn(f64) -> Result<LocusModel, AnalysisError> + Sync> LocusSweep<F> {
         let Some(&value) = self.values.get(self.next) else {
             return Ok(None);
         };
-        let evaluated = evaluate(&self.model, value)?;
+        let evaluated = evaluate(&*self.model, value)?;
         self.accept(value, evaluated)?;
         Ok(self.points.last())
     }
@@ -253,23 +254,20 @@ impl<F: Fn(f64) -> Result<LocusModel, AnalysisError> + Sync> LocusSweep<F> {
         self.finish_on(super::parallel::worker_threads())
     }
 
-    /// [`finish`](Self::finish) on `threads` threads (1: on the caller's thread only).
+    /// [`finish`](Self::finish) on `threads` threads (1: on the caller's thread only): the
+    /// values evaluated on `threads` workers, each tracked on the caller's thread as soon as it
+    /// and the values before it are in, at most [`PARALLEL_WINDOW`] ahead.
     pub fn finish_on(&mut self, threads: usize) -> Result<(), AnalysisError> {
-        while !self.is_done() {
-            if threads <= 1 {
-                self.step()?;
-                continue;
-            }
-            let end = (self.next + PARALLEL_BATCH).min(self.values.len());
-            let batch = self.values[self.next..end].to_vec();
-            for (value, evaluated) in batch
-                .iter()
-                .zip(map_ordered(&batch, threads, |&v| evaluate(&self.model, v)))
-            {
-                self.accept(*value, evaluated?)?;
-            }
-        }
-        Ok(())
+        let model = Arc::clone(&self.model);
+        let model: &F = &model;
+        let values = self.values[self.next..].to_vec();
+        for_each_ordered(
+            &values,
+            threads,
+            PARALLEL_WINDOW,
+            |&v| evaluate(model, v),
+            |k, evaluated| self.accept(values[k], evaluated?),
+        )
     }
 
     /// Tracks the branches of the evaluated `value` from the previous point and stores it.

@@ -181,9 +181,55 @@ impl MbcTransform {
                 got: a.nrows(),
             });
         }
-        let (l, ld) = self.tangent_maps(psi, omega);
-        let li = self.inverse_tangent_map(psi, omega);
-        Ok(&li * (a * &l - ld))
+        // L, L̇ and L⁻¹ differ from 1 and 0 only in each hinge group's blade rows and columns,
+        // so the products touch those alone (two dense n×n products cost 3 % of a locus).
+        let nb = self.n_blades;
+        let t0 = self.blade_matrix(psi, 0);
+        let t1 = self.blade_matrix(psi, 1) * omega;
+        let t2 = self.blade_matrix(psi, 2) * (omega * omega);
+        let w = self.inverse_blade_matrix(psi);
+        let coupling = -(&w * &t1 * &w);
+        // M = A L − L̇, column by column of each group: L's position column c is
+        // T e_c on the positions and Ω T′ e_c on the rates, its rate column T e_c on the rates.
+        let mut m = a.clone();
+        for (_, pos, rate) in &self.groups {
+            for c in 0..nb {
+                for r in 0..self.n {
+                    let (mut at_pos, mut at_rate) = (0.0, 0.0);
+                    for k in 0..nb {
+                        at_pos += a[(r, pos[k])] * t0[(k, c)] + a[(r, rate[k])] * t1[(k, c)];
+                        at_rate += a[(r, rate[k])] * t0[(k, c)];
+                    }
+                    m[(r, pos[c])] = at_pos;
+                    m[(r, rate[c])] = at_rate;
+                }
+            }
+            for k in 0..nb {
+                for c in 0..nb {
+                    m[(pos[k], pos[c])] -= t1[(k, c)];
+                    m[(rate[k], rate[c])] -= t1[(k, c)];
+                    m[(rate[k], pos[c])] -= t2[(k, c)];
+                }
+            }
+        }
+        // A_M = L⁻¹ M, row by row of each group: z_pos = W x_pos, z_rate = W x_rate + C x_pos
+        // with C = −Ω W T′ W.
+        let mut am = m.clone();
+        for (_, pos, rate) in &self.groups {
+            for col in 0..self.n {
+                for c in 0..nb {
+                    let (mut z_pos, mut z_rate) = (0.0, 0.0);
+                    for k in 0..nb {
+                        z_pos += w[(c, k)] * m[(pos[k], col)];
+                        z_rate +=
+                            w[(c, k)] * m[(rate[k], col)] + coupling[(c, k)] * m[(pos[k], col)];
+                    }
+                    am[(pos[c], col)] = z_pos;
+                    am[(rate[c], col)] = z_rate;
+                }
+            }
+        }
+        Ok(am)
     }
 
     /// L⁻¹ at azimuth ψ (rad) and rotor speed Ω (rad/s), in closed form (an LU inverse of L

@@ -61,6 +61,29 @@ fn inverse_tangent_map_inverts_the_tangent_map() {
 }
 
 /// A(ψ) in blade coordinates is periodic; in multi-blade coordinates it is constant.
+/// The state matrix in multi-blade coordinates, formed group by group, is L⁻¹ (A L − L̇) of
+/// the dense matrices, for any A (here every entry different) at any azimuth and speed.
+#[test]
+fn transform_state_matrix_is_the_dense_formula() {
+    let sys = ColemanRotor::hammond_like(20.0, 4000.0);
+    let n = sys.tangent_len();
+    let t = MbcTransform::new(&sys.dofs(), n, 0).unwrap();
+    let a = DMatrix::from_fn(n, n, |r, c| {
+        ((r * 7 + c * 13) % 17) as f64 - 8.0 + 0.01 * c as f64
+    });
+    for (psi, omega) in [(0.0, 20.0), (0.7, 20.0), (2.9, 44.4), (-1.3, 5.0)] {
+        let (l, ld) = t.tangent_maps(psi, omega);
+        let li = t.inverse_tangent_map(psi, omega);
+        let dense = &li * (&a * &l - ld);
+        let am = t.transform_state_matrix(&a, psi, omega).unwrap();
+        let err = (&am - &dense).amax();
+        assert!(
+            err <= 1e-12 * dense.amax(),
+            "ψ = {psi}, Ω = {omega}: {err:e}"
+        );
+    }
+}
+
 #[test]
 fn mbc_of_isotropic_rotor_is_time_invariant() {
     let mut sys = ColemanRotor::hammond_like(20.0, 4000.0);

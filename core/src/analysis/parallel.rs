@@ -2,7 +2,9 @@
 //! cores, results in the order of the inputs, so that a parallel sweep gives the same numbers
 //! as a serial one. In wasm (no threads) everything runs on the calling thread.
 
+use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Condvar, Mutex, PoisonError, mpsc};
 
 /// Threads a sweep may use: the machine's cores natively, one in wasm.
 pub fn worker_threads() -> usize {
@@ -54,6 +56,128 @@ where
     done.into_iter().map(|(_, r)| r).collect()
 }
 
+/// How far the consumer of [`for_each_ordered`] has come, and whether the workers are to stop.
+struct Gate {
+    consumed: usize,
+    stop: bool,
+}
+
+/// Stops the other workers when a worker unwinds from a panic in `f`, so that none waits for
+/// room the consumer will never make (the consumer then sees every sender gone).
+struct StopOnPanic<'a>(&'a (Mutex<Gate>, Condvar));
+
+impl Drop for StopOnPanic<'_> {
+    fn drop(&mut self) {
+        if std::thread::panicking() {
+            let (lock, wake) = self.0;
+            lock.lock().unwrap_or_else(PoisonError::into_inner).stop = true;
+            wake.notify_all();
+        }
+    }
+}
+
+/// `f` applied to every item on up to `threads` worker threads, and `consume(k, result)` called
+/// on the caller's thread for k = 0, 1, … in the order of `items` as the results come in, so that
+/// the consumer runs beside the workers rather than after them. At most `window` results (at
+/// least one per thread) are computed ahead of the next one to consume, a bound on the memory
+/// held. An error from `consume` stops the workers (each finishes the item it is on) and is
+/// returned. One thread, or one item, runs everything on the caller's thread. A panic in `f` is
+/// resumed on the caller's thread.
+pub fn for_each_ordered<T, R, E, F, C>(
+    items: &[T],
+    threads: usize,
+    window: usize,
+    f: F,
+    mut consume: C,
+) -> Result<(), E>
+where
+    T: Sync,
+    R: Send,
+    F: Fn(&T) -> R + Sync,
+    C: FnMut(usize, R) -> Result<(), E>,
+{
+    let threads = threads.min(items.len());
+    if threads <= 1 {
+        for (k, item) in items.iter().enumerate() {
+            consume(k, f(item))?;
+        }
+        return Ok(());
+    }
+    let window = window.max(threads);
+    let next = AtomicUsize::new(0);
+    let gate = (
+        Mutex::new(Gate {
+            consumed: 0,
+            stop: false,
+        }),
+        Condvar::new(),
+    );
+    let (tx, rx) = mpsc::channel::<(usize, R)>();
+    std::thread::scope(|scope| {
+        let (next, gate, f) = (&next, &gate, &f);
+        let workers: Vec<_> = (0..threads)
+            .map(|_| {
+                let tx = tx.clone();
+                scope.spawn(move || {
+                    let _guard = StopOnPanic(gate);
+                    loop {
+                        let k = next.fetch_add(1, Ordering::Relaxed);
+                        let Some(item) = items.get(k) else {
+                            return;
+                        };
+                        let (lock, wake) = gate;
+                        let mut g = lock.lock().unwrap_or_else(PoisonError::into_inner);
+                        while !g.stop && k >= g.consumed + window {
+                            g = wake.wait(g).unwrap_or_else(PoisonError::into_inner);
+                        }
+                        if g.stop {
+                            return;
+                        }
+                        drop(g);
+                        if tx.send((k, f(item))).is_err() {
+                            return;
+                        }
+                    }
+                })
+            })
+            .collect();
+        drop(tx);
+        let mut consume_all = || -> Result<(), E> {
+            let mut arrived: BTreeMap<usize, R> = BTreeMap::new();
+            for k in 0..items.len() {
+                let r = loop {
+                    if let Some(r) = arrived.remove(&k) {
+                        break r;
+                    }
+                    match rx.recv() {
+                        Ok((j, r)) => {
+                            arrived.insert(j, r);
+                        }
+                        // Every worker has ended without item k: one panicked (resumed below).
+                        Err(_) => return Ok(()),
+                    }
+                };
+                consume(k, r)?;
+                let (lock, wake) = gate;
+                lock.lock().unwrap_or_else(PoisonError::into_inner).consumed = k + 1;
+                wake.notify_all();
+            }
+            Ok(())
+        };
+        let result = consume_all();
+        // Whatever ended the loop, the workers waiting for room stop.
+        let (lock, wake) = gate;
+        lock.lock().unwrap_or_else(PoisonError::into_inner).stop = true;
+        wake.notify_all();
+        for w in workers {
+            if let Err(panic) = w.join() {
+                std::panic::resume_unwind(panic);
+            }
+        }
+        result
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -78,6 +202,54 @@ mod tests {
                 assert!(k != 17, "item 17");
                 k
             })
+        });
+        assert!(r.is_err());
+    }
+
+    /// The consumer sees every result once, in order, whatever the thread count and window;
+    /// an error stops the sweep there; a panic in `f` reaches the caller.
+    #[test]
+    fn consumes_in_order_and_stops_at_an_error() {
+        let items: Vec<u64> = (0..500).collect();
+        for (threads, window) in [(1, 4), (2, 1), (2, 8), (3, 64), (8, 2)] {
+            let mut seen = Vec::new();
+            let r: Result<(), ()> = for_each_ordered(
+                &items,
+                threads,
+                window,
+                |k| k * k + 1,
+                |k, r| {
+                    seen.push((k, r));
+                    Ok(())
+                },
+            );
+            assert_eq!(r, Ok(()));
+            let want: Vec<(usize, u64)> = items.iter().map(|&k| (k as usize, k * k + 1)).collect();
+            assert_eq!(seen, want, "{threads} threads, window {window}");
+            let mut count = 0;
+            let r = for_each_ordered(
+                &items,
+                threads,
+                window,
+                |k| *k,
+                |k, _| {
+                    count += 1;
+                    if k == 123 { Err(k) } else { Ok(()) }
+                },
+            );
+            assert_eq!((r, count), (Err(123), 124));
+        }
+        let r = std::panic::catch_unwind(|| {
+            for_each_ordered(
+                &items,
+                2,
+                4,
+                |&k| {
+                    assert!(k != 17, "item 17");
+                    k
+                },
+                |_, _| Ok::<(), ()>(()),
+            )
         });
         assert!(r.is_err());
     }
