@@ -48,7 +48,7 @@ impl RowWriter {
         let thread = std::thread::spawn(move || {
             let mut sink = sink;
             let mut line: Vec<u8> = Vec::with_capacity(24 * width.max(1));
-            let mut float = ryu::Buffer::new();
+            let mut float = zmij::Buffer::new();
             for chunk in from_main {
                 for row in chunk.chunks_exact(width.max(1)) {
                     line.clear();

@@ -11,6 +11,10 @@ use rotorlab::signal::{Stft, StftConfig, Window, order_lines};
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
+
+/// Bytes the output file (or stdout) is written in: a write per 1 MiB, not per 8 KiB, so a long
+/// CSV run makes a few hundred system calls rather than tens of thousands.
+const SINK_BUFFER: usize = 1 << 20;
 use std::time::{Duration, Instant};
 
 /// The channel list printed by `--help` (the module documentation of
@@ -166,10 +170,11 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         None
     };
     let sink: Box<dyn Write + Send> = match &args.out {
-        Some(p) => Box::new(BufWriter::new(
+        Some(p) => Box::new(BufWriter::with_capacity(
+            SINK_BUFFER,
             File::create(p).map_err(|e| format!("{}: {e}", p.display()))?,
         )),
-        None => Box::new(BufWriter::new(std::io::stdout())),
+        None => Box::new(BufWriter::with_capacity(SINK_BUFFER, std::io::stdout())),
     };
     // CSV: the header through the csv crate (it quotes a name that needs it); the rows, finite
     // numbers only, go to a writer thread (shortest round-trip decimals into one reused line,
