@@ -409,7 +409,9 @@ fn cyclic_whirl(v: &[C64], lambda: C64, dofs: &[DofInfo], lead: usize, h: usize)
 pub fn rotating_frame_eigenvalue(v: &[C64], lambda: C64, dofs: &[DofInfo], omega: f64) -> C64 {
     let share = super::participation(v, lambda, dofs);
     let mut order: Vec<usize> = (0..dofs.len()).collect();
-    order.sort_by(|&a, &b| share[b].total_cmp(&share[a]));
+    // By decreasing share, equal shares by index (the order a stable sort gives), without the
+    // stable sort's scratch allocation.
+    order.sort_unstable_by(|&a, &b| share[b].total_cmp(&share[a]).then(a.cmp(&b)));
     let Some(lead) = super::modes::reading_dof(&order, &share, dofs) else {
         return lambda;
     };

@@ -213,7 +213,9 @@ fn partner(share: &[f64], dofs: &[DofInfo]) -> Option<(DofRole, f64)> {
 pub fn mode_names(v: &[C64], lambda: C64, dofs: &[DofInfo], omega: f64) -> ModeNames {
     let share = participation(v, lambda, dofs);
     let mut order: Vec<usize> = (0..dofs.len()).collect();
-    order.sort_by(|&a, &b| share[b].total_cmp(&share[a]));
+    // By decreasing share, equal shares by index (the order a stable sort gives), without the
+    // stable sort's scratch allocation.
+    order.sort_unstable_by(|&a, &b| share[b].total_cmp(&share[a]).then(a.cmp(&b)));
     let participation: Vec<(String, f64)> = order
         .iter()
         .take(4)

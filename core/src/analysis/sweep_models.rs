@@ -161,13 +161,25 @@ mod tests {
         ("tail_rotor.enabled", "true"),
     ];
 
+    const FULL_CONSTANT: Settings = &[
+        ("rotor.flap.mode", "free"),
+        ("rotor.lag.mode", "free"),
+        ("rotor.feather.mode", "free"),
+        ("rotor.feather.stiffness", "1e5"),
+        ("rotor.lag.damping", "2000"),
+        ("tail_rotor.enabled", "true"),
+        ("rotor.speed.mode", "constant"),
+    ];
+
     /// A rotor-speed sweep with the set-point changed live gives the points of one that builds
     /// the scenario at every value, bit for bit: vacuum and in air, on a stand and on the
     /// ground-resonance hub, from the initial state and from equilibrium, in every frame.
     #[test]
     fn live_rotor_speed_gives_the_rebuilt_points() {
-        let cases: [(&str, Settings, OperatingPoint); 5] = [
+        let cases: [(&str, Settings, OperatingPoint); 6] = [
             ("seed-spinup", FULL, OperatingPoint::Initial),
+            // As a fan diagram sweeps it: the rotor held at constant speed.
+            ("seed-spinup", FULL_CONSTANT, OperatingPoint::Initial),
             ("seed-spinup", &[], OperatingPoint::Equilibrium),
             ("hammond-gr", &[], OperatingPoint::Equilibrium),
             ("seed-in-air", &[], OperatingPoint::Initial),
