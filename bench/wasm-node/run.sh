@@ -15,11 +15,13 @@ REPS="${1:-11}"
 ROUNDS="${ROUNDS:-3}"
 SIMD="${SIMD:-1}"
 export CARGO_TARGET_DIR="$PWD/target"
-WP=(wasm-pack build --release --target nodejs --no-pack --no-typescript)
+# The wasm builds use the profile the web app ships with (`wasm-release`: fat LTO, one codegen
+# unit; Cargo.toml here repeats the main workspace's), the native one the CLI's (`release`).
+WP=(wasm-pack build --profile wasm-release --target nodejs --no-pack --no-typescript)
 
 echo "building native (release)..." >&2
 cargo build --release --offline --bin native >&2
-echo "building wasm32 (release, no wasm-opt)..." >&2
+echo "building wasm32 (wasm-release, no wasm-opt)..." >&2
 "${WP[@]}" >&2
 if [[ "$SIMD" == 1 ]]; then
   echo "building wasm32 with simd128 -> pkg-simd/ ..." >&2
