@@ -25,7 +25,6 @@ mod parallel;
 mod step_limit;
 mod step_response;
 mod studies;
-mod sweep_models;
 mod trim;
 
 pub use crate::models::helicopter::{blade_count, hub_azimuth_tangent};

@@ -10,7 +10,6 @@
 //! | A, A_M | state matrix in blade / multi-blade coordinates | 1/s |
 //! | T = 2π/Ω | period of the fixed-frame system | s |
 
-use super::sweep_models::SweepModels;
 use super::{
     AnalysisError, DofInfo, EquilibriumOptions, FloquetOptions, FloquetResult, LinearModel,
     Linearizable, LinearizeOptions, LocusModel, LocusPoint, LocusSweep, MbcTransform, Mode,
@@ -61,7 +60,7 @@ pub enum Frame {
     RotatingFromMultiBlade,
 }
 
-pub(crate) fn scenario_err(e: impl std::fmt::Display) -> AnalysisError {
+fn scenario_err(e: impl std::fmt::Display) -> AnalysisError {
     AnalysisError::Scenario(e.to_string())
 }
 
@@ -106,17 +105,7 @@ fn settle(s: &Scenario, seconds: f64) -> Result<Vec<f64>, AnalysisError> {
 
 /// Builds the model of `s` and finds the operating point `at`.
 pub fn operating_point(s: &Scenario, at: OperatingPoint) -> Result<Operating, AnalysisError> {
-    let heli = AnyModel::new(s).map_err(scenario_err)?;
-    operating_point_of(heli, at, &|| Ok(s.clone()))
-}
-
-/// The operating point `at` of `heli`, the model that `scenario()` builds (called only where
-/// the scenario itself is run: to a time, or flown to settle before a second Newton start).
-pub(crate) fn operating_point_of(
-    mut heli: AnyModel,
-    at: OperatingPoint,
-    scenario: &dyn Fn() -> Result<Scenario, AnalysisError>,
-) -> Result<Operating, AnalysisError> {
+    let mut heli = AnyModel::new(s).map_err(scenario_err)?;
     match at {
         OperatingPoint::Initial => {
             let state = heli.initial_state();
@@ -128,7 +117,6 @@ pub(crate) fn operating_point_of(
             })
         }
         OperatingPoint::Time(t) => {
-            let s = &scenario()?;
             // Reaching t takes t / dt steps: bounded like a run, before any step is taken.
             let t_max = crate::scenario::MAX_RUN_STEPS * s.run.dt;
             if !(t.is_finite() && (0.0..=t_max).contains(&t)) {
@@ -166,8 +154,7 @@ pub(crate) fn operating_point_of(
                 // A closed-loop rig may start outside Newton's basin (a multirotor in wind starts
                 // from its still-air hover): fly it for a while and start Newton where it settles.
                 Err(first) if heli.capabilities().setpoints => {
-                    let s = scenario().map_err(|_| first.clone())?;
-                    let settled = settle(&s, SETTLE_TIME).map_err(|_| first.clone())?;
+                    let settled = settle(s, SETTLE_TIME).map_err(|_| first.clone())?;
                     find_equilibrium(&mut heli, 0.0, &settled, &options).map_err(|_| first)?
                 }
                 Err(e) => return Err(e),
@@ -294,27 +281,14 @@ pub fn scenario_locus(
     LocusSweep<impl Fn(f64) -> Result<LocusModel, AnalysisError> + Send + Sync + use<>>,
     AnalysisError,
 > {
-    scenario_locus_with(s, spec, at, frame, true)
-}
-
-/// [`scenario_locus`], with the rotor-speed set-point changed live where `live` (see
-/// [`SweepModels`]), else the scenario rebuilt at every value.
-pub(crate) fn scenario_locus_with(
-    s: &Scenario,
-    spec: SweepSpec,
-    at: OperatingPoint,
-    frame: Frame,
-    live: bool,
-) -> Result<
-    LocusSweep<impl Fn(f64) -> Result<LocusModel, AnalysisError> + Send + Sync + use<>>,
-    AnalysisError,
-> {
     s.get(&spec.param).map_err(scenario_err)?;
-    let models = SweepModels::new(s, &spec.param, &spec.values()?, live);
+    let base = s.clone();
+    let key = spec.param.clone();
     LocusSweep::new(spec, move |value: f64| {
-        let mut op = models.operating_point(value, at)?;
-        // The mount and the blade count, which the frame depends on, are the same at every value.
-        let fr = resolve_frame(models.base(), &op.model, frame);
+        let mut sc = base.clone();
+        sc.set(&key, &format!("{value:e}")).map_err(scenario_err)?;
+        let mut op = operating_point(&sc, at)?;
+        let fr = resolve_frame(&sc, &op.model, frame);
         let (a, dofs, omega) = state_matrix(&mut op.model, op.time, &op.state, fr)?;
         Ok(LocusModel {
             a,
@@ -738,32 +712,23 @@ pub fn stability(s: &Scenario, omegas: &[f64]) -> Result<Vec<StabilityPoint>, An
             param: "omega".into(),
         });
     }
-    stability_with(s, omegas, true)
-}
-
-/// [`stability`], with the rotor-speed set-point changed live where `live` (see
-/// [`SweepModels`]), else the scenario rebuilt at every speed.
-pub(crate) fn stability_with(
-    s: &Scenario,
-    omegas: &[f64],
-    live: bool,
-) -> Result<Vec<StabilityPoint>, AnalysisError> {
     let base = constant_speed(s, "stability against rotor speed")?;
-    let models = SweepModels::new(&base, OMEGA_KEY, omegas, live);
     let threads = super::parallel::worker_threads();
-    super::parallel::map_ordered(omegas, threads, |&w| stability_point(&models, w))
+    super::parallel::map_ordered(omegas, threads, |&w| stability_point(&base, w))
         .into_iter()
         .collect()
 }
 
-/// One point of [`stability`]: the least stable mode at rotor speed `w`, by Floquet where the
-/// multi-blade system is periodic, else by the eigenvalues.
-fn stability_point(models: &SweepModels, w: f64) -> Result<StabilityPoint, AnalysisError> {
-    let mut op = models.operating_point(w, OperatingPoint::Equilibrium)?;
-    let frame = resolve_frame(models.base(), &op.model, Frame::Auto);
+/// One point of [`stability`]: the least stable mode of `base` at rotor speed `w`, by Floquet
+/// where the multi-blade system is periodic, else by the eigenvalues.
+fn stability_point(base: &Scenario, w: f64) -> Result<StabilityPoint, AnalysisError> {
+    let mut sc = base.clone();
+    sc.set(OMEGA_KEY, &format!("{w:e}")).map_err(scenario_err)?;
+    let mut op = operating_point(&sc, OperatingPoint::Equilibrium)?;
+    let frame = resolve_frame(&sc, &op.model, Frame::Auto);
     let periodic = frame == Frame::MultiBlade && is_periodic(&mut op)?;
     let point = if periodic {
-        let fl = scenario_floquet(&models.scenario_at(w)?)?;
+        let fl = scenario_floquet(&sc)?;
         let m = least_stable_of(fl.modes.iter().map(|m| &m.mode), w)
             .ok_or_else(|| AnalysisError::Unsupported("no non-neutral Floquet mode".into()))?;
         StabilityPoint {
