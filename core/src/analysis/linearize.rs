@@ -308,6 +308,34 @@ pub struct Equilibrium {
     pub iterations: usize,
 }
 
+/// The least-squares solution of J x = b through the SVD J = U Σ Vᵀ, the singular values at or
+/// below `rel` of the largest dropped (a Newton step along the directions J determines, none
+/// along a neutral one). faer's SVD: about twice as fast as nalgebra's at the 58 states of the
+/// full helicopter, where it was two fifths of an equilibrium sweep.
+fn truncated_svd_solve(
+    j: &DMatrix<f64>,
+    b: &DVector<f64>,
+    rel: f64,
+) -> Result<DVector<f64>, AnalysisError> {
+    let (m, n) = (j.nrows(), j.ncols());
+    let svd = faer::MatRef::from_column_major_slice(j.as_slice(), m, n)
+        .svd()
+        .map_err(|e| AnalysisError::Unsupported(format!("equilibrium Newton step: {e:?}")))?;
+    let (u, s, v) = (svd.U(), svd.S().column_vector(), svd.V());
+    let r = m.min(n);
+    let smax = (0..r).map(|i| s[i]).fold(0.0, f64::max);
+    let mut x = DVector::zeros(n);
+    for i in 0..r {
+        if s[i] > rel * smax {
+            let c = (0..m).map(|k| u[(k, i)] * b[k]).sum::<f64>() / s[i];
+            for k in 0..n {
+                x[k] += c * v[(k, i)];
+            }
+        }
+    }
+    Ok(x)
+}
+
 /// Finds x with f(t, x) = 0 (except the frozen rows) by Newton's method in the tangent space,
 /// with minimum-norm (SVD) steps so that neutral directions (rigid-body positions) stay put,
 /// and step halving when the residual grows.
@@ -372,11 +400,7 @@ pub fn find_equilibrium<S: System + ?Sized>(
         )?;
         let j_act = DMatrix::from_fn(k, k, |r, c| a[(active[r], active[c])]);
         let rhs = DVector::from_fn(k, |r, _| -f[active[r]]);
-        let svd = j_act.svd(true, true);
-        let smax = svd.singular_values.max();
-        let step = svd
-            .solve(&rhs, smax * 1e-10)
-            .map_err(|e| AnalysisError::Unsupported(format!("equilibrium Newton step: {e}")))?;
+        let step = truncated_svd_solve(&j_act, &rhs, 1e-10)?;
         let mut lambda = 1.0;
         loop {
             dx.fill(0.0);
@@ -415,4 +439,42 @@ pub fn find_equilibrium<S: System + ?Sized>(
         iterations: opts.max_iterations,
         tolerance: opts.tolerance,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A regular system is solved; a singular one gets the least-squares solution of least norm
+    /// (nothing along the null direction), as the Newton step needs at a neutral direction.
+    #[test]
+    fn truncated_svd_solve_regular_and_singular() {
+        let j = DMatrix::from_row_slice(3, 3, &[4.0, 1.0, 0.5, 1.0, 3.0, -1.0, 0.5, -1.0, 2.0]);
+        let b = DVector::from_row_slice(&[1.0, -2.0, 3.0]);
+        let x = truncated_svd_solve(&j, &b, 1e-10).unwrap();
+        assert!((&j * &x - &b).amax() < 1e-13, "{x}");
+        // Rank 2, rotated: J = R diag(2, 1, 0) Rᵀ with R a rotation about (1, 1, 1)/√3.
+        let (c, s) = (0.6_f64, 0.8_f64);
+        let k = nalgebra::Vector3::new(1.0, 1.0, 1.0).normalize();
+        let r = nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(k), s.atan2(c))
+            .into_inner();
+        let d = nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::new(2.0, 1.0, 0.0));
+        let js = r * d * r.transpose();
+        let j = DMatrix::from_column_slice(3, 3, js.as_slice());
+        // b = J y + (a part along the null direction R e₃, which no x can reach).
+        let y = nalgebra::Vector3::new(0.3, -0.7, 1.1);
+        let null = r.column(2).into_owned();
+        let bv = js * y + null * 0.5;
+        let b = DVector::from_column_slice(bv.as_slice());
+        let x = truncated_svd_solve(&j, &b, 1e-10).unwrap();
+        // The least-norm least-squares solution: R diag(1/2, 1, 0) Rᵀ b.
+        let pinv = r
+            * nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::new(0.5, 1.0, 0.0))
+            * r.transpose();
+        let want = pinv * bv;
+        for i in 0..3 {
+            assert!((x[i] - want[i]).abs() < 1e-13, "{x} vs {want}");
+        }
+        assert!(x.dot(&DVector::from_column_slice(null.as_slice())).abs() < 1e-13);
+    }
 }
