@@ -11,11 +11,11 @@ use rotorlab::signal::{Stft, StftConfig, Window, order_lines};
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
 
 /// Bytes the output file (or stdout) is written in: a write per 1 MiB, not per 8 KiB, so a long
 /// CSV run makes a few hundred system calls rather than tens of thousands.
 const SINK_BUFFER: usize = 1 << 20;
-use std::time::{Duration, Instant};
 
 /// The channel list printed by `--help` (the module documentation of
 /// `rotorlab::models::helicopter` has the same table).

@@ -454,10 +454,8 @@ mod tests {
         let x = truncated_svd_solve(&j, &b, 1e-10).unwrap();
         assert!((&j * &x - &b).amax() < 1e-13, "{x}");
         // Rank 2, rotated: J = R diag(2, 1, 0) Rᵀ with R a rotation about (1, 1, 1)/√3.
-        let (c, s) = (0.6_f64, 0.8_f64);
-        let k = nalgebra::Vector3::new(1.0, 1.0, 1.0).normalize();
-        let r = nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(k), s.atan2(c))
-            .into_inner();
+        let axis = nalgebra::Unit::new_normalize(nalgebra::Vector3::new(1.0, 1.0, 1.0));
+        let r = nalgebra::Rotation3::from_axis_angle(&axis, 0.9).into_inner();
         let d = nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::new(2.0, 1.0, 0.0));
         let js = r * d * r.transpose();
         let j = DMatrix::from_column_slice(3, 3, js.as_slice());

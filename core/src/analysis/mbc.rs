@@ -188,7 +188,7 @@ impl MbcTransform {
         let t1 = self.blade_matrix(psi, 1) * omega;
         let t2 = self.blade_matrix(psi, 2) * (omega * omega);
         let w = self.inverse_blade_matrix(psi);
-        let coupling = -(&w * &t1 * &w);
+        let coupling = rate_coupling(&w, &t1);
         // M = A L − L̇, column by column of each group: L's position column c is
         // T e_c on the positions and Ω T′ e_c on the rates, its rate column T e_c on the rates.
         let mut m = a.clone();
@@ -232,13 +232,14 @@ impl MbcTransform {
         Ok(am)
     }
 
-    /// L⁻¹ at azimuth ψ (rad) and rotor speed Ω (rad/s), in closed form (an LU inverse of L
-    /// cost about 7 % of a locus): with W = T⁻¹ ([`Self::inverse_blade_matrix`]),
-    /// z_pos = W x_pos and z_rate = W (x_rate − Ω T′ z_pos), as [`Self::to_mbc`] maps a vector.
+    /// L⁻¹ at azimuth ψ (rad) and rotor speed Ω (rad/s), in closed form, as a dense n×n matrix:
+    /// with W = T⁻¹ ([`Self::inverse_blade_matrix`]), z_pos = W x_pos and
+    /// z_rate = W (x_rate − Ω T′ z_pos), as [`Self::to_mbc`] maps a vector.
+    /// [`Self::transform_state_matrix`] applies the same blocks group by group.
     pub fn inverse_tangent_map(&self, psi: f64, omega: f64) -> DMatrix<f64> {
         let nb = self.n_blades;
         let w = self.inverse_blade_matrix(psi);
-        let coupling = -omega * (&w * self.blade_matrix(psi, 1) * &w);
+        let coupling = rate_coupling(&w, &(self.blade_matrix(psi, 1) * omega));
         let mut li = DMatrix::identity(self.n, self.n);
         for (_, pos, rate) in &self.groups {
             for c in 0..nb {
@@ -337,6 +338,12 @@ impl MbcTransform {
 /// is forward (with the rotor) when \|c + i s\|² > \|c − i s\|² for the complex amplitudes at
 /// ω > 0; with ω_f the signed whirl frequency (positive forward), the mode is progressive when
 /// ω_f > nΩ (in the rotating frame the blade pattern travels forward) and regressive otherwise
+/// L⁻¹'s block from blade positions to multi-blade rates, −W (Ω T′) W, for W = T⁻¹ and
+/// `omega_t1` = Ω T′ (N×N).
+fn rate_coupling(w: &DMatrix<f64>, omega_t1: &DMatrix<f64>) -> DMatrix<f64> {
+    -(w * omega_t1 * w)
+}
+
 /// (the regressive lag mode of a soft in-plane rotor whirls forward at Ω(1 − ν)).
 pub fn mbc_label(
     v: &[C64],

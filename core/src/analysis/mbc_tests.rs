@@ -60,7 +60,6 @@ fn inverse_tangent_map_inverts_the_tangent_map() {
     }
 }
 
-/// A(ψ) in blade coordinates is periodic; in multi-blade coordinates it is constant.
 /// The state matrix in multi-blade coordinates, formed group by group, is L⁻¹ (A L − L̇) of
 /// the dense matrices, for any A (here every entry different) at any azimuth and speed.
 #[test]
@@ -84,6 +83,7 @@ fn transform_state_matrix_is_the_dense_formula() {
     }
 }
 
+/// A(ψ) in blade coordinates is periodic; in multi-blade coordinates it is constant.
 #[test]
 fn mbc_of_isotropic_rotor_is_time_invariant() {
     let mut sys = ColemanRotor::hammond_like(20.0, 4000.0);

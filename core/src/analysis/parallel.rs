@@ -24,54 +24,66 @@ where
     R: Send,
     F: Fn(&T) -> R + Sync,
 {
-    let threads = threads.min(items.len());
-    if threads <= 1 {
-        return items.iter().map(f).collect();
+    let mut out = Vec::with_capacity(items.len());
+    // Every result is kept, so the window is the whole list.
+    let done: Result<(), std::convert::Infallible> =
+        for_each_ordered(items, threads, items.len(), f, |_, r| {
+            out.push(r);
+            Ok(())
+        });
+    match done {
+        Ok(()) => out,
     }
-    let next = AtomicUsize::new(0);
-    let mut done: Vec<(usize, R)> = std::thread::scope(|scope| {
-        let workers: Vec<_> = (0..threads)
-            .map(|_| {
-                scope.spawn(|| {
-                    let mut mine = Vec::new();
-                    loop {
-                        let k = next.fetch_add(1, Ordering::Relaxed);
-                        let Some(item) = items.get(k) else {
-                            return mine;
-                        };
-                        mine.push((k, f(item)));
-                    }
-                })
-            })
-            .collect();
-        workers
-            .into_iter()
-            .flat_map(|w| match w.join() {
-                Ok(mine) => mine,
-                Err(panic) => std::panic::resume_unwind(panic),
-            })
-            .collect()
-    });
-    done.sort_by_key(|(k, _)| *k);
-    done.into_iter().map(|(_, r)| r).collect()
 }
 
-/// How far the consumer of [`for_each_ordered`] has come, and whether the workers are to stop.
+/// How far the consumer of [`for_each_ordered`] has come and whether the workers are to stop,
+/// with the condition variable the waiting workers sleep on.
 struct Gate {
+    state: Mutex<GateState>,
+    wake: Condvar,
+}
+
+struct GateState {
     consumed: usize,
     stop: bool,
 }
 
+impl Gate {
+    fn state(&self) -> std::sync::MutexGuard<'_, GateState> {
+        self.state.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+
+    /// Waits until item `k` is fewer than `window` ahead of the consumer; false if the workers
+    /// are to stop instead.
+    fn room_for(&self, k: usize, window: usize) -> bool {
+        let mut g = self.state();
+        while !g.stop && k >= g.consumed + window {
+            g = self.wake.wait(g).unwrap_or_else(PoisonError::into_inner);
+        }
+        !g.stop
+    }
+
+    /// The consumer has taken `count` items.
+    fn consumed(&self, count: usize) {
+        self.state().consumed = count;
+        self.wake.notify_all();
+    }
+
+    /// Stops every worker at its next item (one waiting for room included).
+    fn stop(&self) {
+        self.state().stop = true;
+        self.wake.notify_all();
+    }
+}
+
 /// Stops the other workers when a worker unwinds from a panic in `f`, so that none waits for
 /// room the consumer will never make (the consumer then sees every sender gone).
-struct StopOnPanic<'a>(&'a (Mutex<Gate>, Condvar));
+struct StopOnPanic<'a>(&'a Gate);
 
 impl Drop for StopOnPanic<'_> {
     fn drop(&mut self) {
         if std::thread::panicking() {
-            let (lock, wake) = self.0;
-            lock.lock().unwrap_or_else(PoisonError::into_inner).stop = true;
-            wake.notify_all();
+            self.0.stop();
         }
     }
 }
@@ -105,13 +117,13 @@ where
     }
     let window = window.max(threads);
     let next = AtomicUsize::new(0);
-    let gate = (
-        Mutex::new(Gate {
+    let gate = Gate {
+        state: Mutex::new(GateState {
             consumed: 0,
             stop: false,
         }),
-        Condvar::new(),
-    );
+        wake: Condvar::new(),
+    };
     let (tx, rx) = mpsc::channel::<(usize, R)>();
     std::thread::scope(|scope| {
         let (next, gate, f) = (&next, &gate, &f);
@@ -125,16 +137,7 @@ where
                         let Some(item) = items.get(k) else {
                             return;
                         };
-                        let (lock, wake) = gate;
-                        let mut g = lock.lock().unwrap_or_else(PoisonError::into_inner);
-                        while !g.stop && k >= g.consumed + window {
-                            g = wake.wait(g).unwrap_or_else(PoisonError::into_inner);
-                        }
-                        if g.stop {
-                            return;
-                        }
-                        drop(g);
-                        if tx.send((k, f(item))).is_err() {
+                        if !gate.room_for(k, window) || tx.send((k, f(item))).is_err() {
                             return;
                         }
                     }
@@ -158,17 +161,13 @@ where
                     }
                 };
                 consume(k, r)?;
-                let (lock, wake) = gate;
-                lock.lock().unwrap_or_else(PoisonError::into_inner).consumed = k + 1;
-                wake.notify_all();
+                gate.consumed(k + 1);
             }
             Ok(())
         };
         let result = consume_all();
         // Whatever ended the loop, the workers waiting for room stop.
-        let (lock, wake) = gate;
-        lock.lock().unwrap_or_else(PoisonError::into_inner).stop = true;
-        wake.notify_all();
+        gate.stop();
         for w in workers {
             if let Err(panic) = w.join() {
                 std::panic::resume_unwind(panic);
