@@ -1,14 +1,19 @@
-//! The rows of `rotorlab simulate`, formatted and written on a thread of their own, so that a
-//! run's output (shortest round-trip decimals for CSV, raw float64 bytes for NPY) overlaps the
-//! simulation instead of adding to it. The simulation hands over whole, finite rows in chunks;
-//! the writer thread formats a chunk while the next one fills. A failed write (a closed pipe,
-//! a full disk) stops the writer, and the next [`RowWriter::push`] returns the error.
+//! The rows of `rotorlab simulate`, made, formatted and written on a thread of their own, so
+//! that a run's output overlaps the simulation instead of adding to it. The simulation hands
+//! over records (its time and state) in chunks; on the writer thread a [`RowSource`] turns each
+//! record into a row (the channels, evaluated there), which is formatted (shortest round-trip
+//! decimals for CSV, raw float64 bytes for NPY) and written while the next chunk fills. A source
+//! that refuses a record (a run that has left its meaning) ends the output before that row; a
+//! failed write (a closed pipe, a full disk) stops the writer. Either way the next
+//! [`RowWriter::push`] says so, and [`RowWriter::finish`] says why.
 
 use std::io::Write;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
 use std::thread::JoinHandle;
 
-/// Rows per chunk handed to the writer thread (about 200 KiB of values at 50 channels).
+/// Records per chunk handed to the writer thread (about 200 KiB of values at 50 values each).
 const CHUNK_ROWS: usize = 512;
 
 /// Chunks in flight: a bound on the memory held when the writer falls behind (a slow disk), and
@@ -24,124 +29,166 @@ pub enum RowFormat {
     Npy,
 }
 
-/// A writer thread fed with rows of `width` values.
-pub struct RowWriter {
-    width: usize,
+/// Makes the row of each record, on the writer thread.
+pub trait RowSource: Send + 'static {
+    /// Values per record.
+    fn record_len(&self) -> usize;
+    /// Values per row.
+    fn row_len(&self) -> usize;
+    /// The row of `record` into `row` (whole and finite); an error ends the output before it.
+    fn row(&mut self, record: &[f64], row: &mut [f64]) -> Result<(), String>;
+}
+
+/// How the writer thread ended (its sink flushed and closed).
+pub struct Finished<S> {
+    /// The source, with whatever it gathered.
+    pub source: S,
+    /// Rows written.
+    pub rows: u64,
+    /// The source's error at the first row it refused (the output holds the rows before it).
+    pub refused: Option<String>,
+}
+
+/// The writer thread has stopped (a refused record or a write error): [`RowWriter::finish`]
+/// says why.
+#[derive(Debug)]
+pub struct Stopped;
+
+/// A writer thread fed with records of a [`RowSource`].
+pub struct RowWriter<S> {
+    record_len: usize,
     chunk: Vec<f64>,
     to_writer: Option<SyncSender<Vec<f64>>>,
     spare: Receiver<Vec<f64>>,
-    thread: Option<JoinHandle<Result<Box<dyn Write + Send>, String>>>,
-    rows: u64,
+    thread: Option<JoinHandle<Result<Finished<S>, String>>>,
+    /// Set by the writer thread when it ends, so that the run stops at its next record rather
+    /// than at the next full chunk.
+    ended: Arc<AtomicBool>,
 }
 
-impl RowWriter {
-    /// Starts the writer thread on `sink` for rows of `width` values. `io_error` turns a write
-    /// error into the command's message (a closed pipe into the quiet one).
+impl<S: RowSource> RowWriter<S> {
+    /// Starts the writer thread on `sink` with `source` making the rows. `io_error` turns a
+    /// write error into the command's message (a closed pipe into the quiet one).
     pub fn start(
         sink: Box<dyn Write + Send>,
-        width: usize,
+        source: S,
         format: RowFormat,
         io_error: fn(std::io::Error) -> String,
     ) -> Self {
+        let record_len = source.record_len();
         let (to_writer, from_main) = sync_channel::<Vec<f64>>(CHUNKS_IN_FLIGHT);
         let (give_back, spare) = sync_channel::<Vec<f64>>(CHUNKS_IN_FLIGHT + 1);
+        let ended = Arc::new(AtomicBool::new(false));
+        let ends = Arc::clone(&ended);
         let thread = std::thread::spawn(move || {
-            let mut sink = sink;
-            let mut line: Vec<u8> = Vec::with_capacity(24 * width.max(1));
-            let mut float = zmij::Buffer::new();
-            for chunk in from_main {
-                for row in chunk.chunks_exact(width.max(1)) {
-                    line.clear();
-                    match format {
-                        RowFormat::Npy => crate::npy::row(row, &mut line),
-                        RowFormat::Csv => {
-                            for (i, v) in row.iter().enumerate() {
-                                if i > 0 {
-                                    line.push(b',');
-                                }
-                                line.extend_from_slice(float.format_finite(*v).as_bytes());
-                            }
-                            line.push(b'\n');
-                        }
-                    }
-                    sink.write_all(&line).map_err(io_error)?;
-                }
-                // The main side may have stopped taking spares; that is fine.
-                let _ = give_back.try_send(chunk);
-            }
-            sink.flush().map_err(io_error)?;
-            Ok(sink)
+            let result = write_rows(sink, source, from_main, give_back, format, io_error);
+            ends.store(true, Ordering::Release);
+            result
         });
         Self {
-            width,
-            chunk: Vec::with_capacity(CHUNK_ROWS * width),
+            record_len,
+            chunk: Vec::with_capacity(CHUNK_ROWS * record_len),
             to_writer: Some(to_writer),
             spare,
             thread: Some(thread),
-            rows: 0,
+            ended,
         }
     }
 
-    /// Queues one row (`width` finite values). Errors: the writer thread has stopped on a write
-    /// error (its message).
-    pub fn push(&mut self, row: &[f64]) -> Result<(), String> {
-        debug_assert_eq!(row.len(), self.width);
-        self.chunk.extend_from_slice(row);
-        self.rows += 1;
-        if self.chunk.len() >= CHUNK_ROWS * self.width.max(1) {
+    /// Queues one record (`record_len` values). Errors: the writer thread has stopped.
+    pub fn push(&mut self, record: &[f64]) -> Result<(), Stopped> {
+        debug_assert_eq!(record.len(), self.record_len);
+        if self.ended.load(Ordering::Acquire) {
+            return Err(Stopped);
+        }
+        self.chunk.extend_from_slice(record);
+        if self.chunk.len() >= CHUNK_ROWS * self.record_len.max(1) {
             self.send()?;
         }
         Ok(())
     }
 
-    /// Rows queued so far (all of them are written once [`finish`](Self::finish) succeeds).
-    pub fn rows(&self) -> u64 {
-        self.rows
-    }
-
     /// Hands the filled chunk to the writer and takes a spare (or a new) one.
-    fn send(&mut self) -> Result<(), String> {
+    fn send(&mut self) -> Result<(), Stopped> {
         let next = match self.spare.try_recv() {
             Ok(mut v) => {
                 v.clear();
                 v
             }
-            Err(_) => Vec::with_capacity(CHUNK_ROWS * self.width),
+            Err(_) => Vec::with_capacity(CHUNK_ROWS * self.record_len),
         };
         let full = std::mem::replace(&mut self.chunk, next);
-        let sent = self.to_writer.as_ref().map(|tx| tx.send(full));
-        match sent {
+        match self.to_writer.as_ref().map(|tx| tx.send(full)) {
             Some(Ok(())) => Ok(()),
-            // The writer hung up: it stopped on an error, which finish() returns.
-            _ => Err(self.stop()),
+            // The writer hung up: it stopped, and finish() says why.
+            _ => Err(Stopped),
         }
     }
 
-    /// Tells the writer that no more rows come, waits for it, and returns its sink or its error.
-    fn join(&mut self) -> Result<Box<dyn Write + Send>, String> {
+    /// Makes and writes every queued record's row (up to a refused one), flushes, and returns
+    /// how the writer ended; Err: a write error's message.
+    pub fn finish(mut self) -> Result<Finished<S>, String> {
+        if !self.chunk.is_empty() {
+            // A writer that has stopped reports why below.
+            let _ = self.send();
+        }
         self.to_writer = None;
         match self.thread.take().map(JoinHandle::join) {
             Some(Ok(result)) => result,
-            Some(Err(_)) => Err("the output writer failed".to_owned()),
-            None => Err("the output writer has already stopped".to_owned()),
+            _ => Err("the output writer failed".to_owned()),
         }
     }
+}
 
-    /// Ends the writer after its error and returns that error.
-    fn stop(&mut self) -> String {
-        match self.join() {
-            Err(e) => e,
-            Ok(_) => "the output writer stopped early".to_owned(),
+/// The writer thread: the row of each record, formatted and written, up to a refused record or
+/// a write error.
+fn write_rows<S: RowSource>(
+    mut sink: Box<dyn Write + Send>,
+    mut source: S,
+    from_main: Receiver<Vec<f64>>,
+    give_back: SyncSender<Vec<f64>>,
+    format: RowFormat,
+    io_error: fn(std::io::Error) -> String,
+) -> Result<Finished<S>, String> {
+    let record_len = source.record_len();
+    let width = source.row_len();
+    let mut row = vec![0.0; width];
+    let mut line: Vec<u8> = Vec::with_capacity(24 * width.max(1));
+    let mut float = zmij::Buffer::new();
+    let mut rows = 0;
+    let mut refused = None;
+    'chunks: for chunk in from_main {
+        for record in chunk.chunks_exact(record_len.max(1)) {
+            if let Err(e) = source.row(record, &mut row) {
+                refused = Some(e);
+                break 'chunks;
+            }
+            line.clear();
+            match format {
+                RowFormat::Npy => crate::npy::row(&row, &mut line),
+                RowFormat::Csv => {
+                    for (i, v) in row.iter().enumerate() {
+                        if i > 0 {
+                            line.push(b',');
+                        }
+                        line.extend_from_slice(float.format_finite(*v).as_bytes());
+                    }
+                    line.push(b'\n');
+                }
+            }
+            sink.write_all(&line).map_err(io_error)?;
+            rows += 1;
         }
+        // The main side may have stopped taking spares; that is fine.
+        let _ = give_back.try_send(chunk);
     }
-
-    /// Writes every queued row, flushes and returns the sink.
-    pub fn finish(mut self) -> Result<Box<dyn Write + Send>, String> {
-        if !self.chunk.is_empty() {
-            self.send()?;
-        }
-        self.join()
-    }
+    sink.flush().map_err(io_error)?;
+    drop(sink);
+    Ok(Finished {
+        source,
+        rows,
+        refused,
+    })
 }
 
 #[cfg(test)]
@@ -183,19 +230,38 @@ mod tests {
         format!("io: {e}")
     }
 
+    /// Rows that are the records, refused from a negative first value on.
+    struct Same(usize);
+
+    impl RowSource for Same {
+        fn record_len(&self) -> usize {
+            self.0
+        }
+        fn row_len(&self) -> usize {
+            self.0
+        }
+        fn row(&mut self, record: &[f64], row: &mut [f64]) -> Result<(), String> {
+            if record[0] < 0.0 {
+                return Err(format!("refused {}", record[0]));
+            }
+            row.copy_from_slice(record);
+            Ok(())
+        }
+    }
+
     /// Every row arrives in order, each value in its shortest round-trip form, across chunk
     /// boundaries and with a partial last chunk.
     #[test]
     fn writes_every_row_in_order() {
         let sink = Shared::default();
-        let mut w = RowWriter::start(Box::new(sink.clone()), 3, RowFormat::Csv, words);
+        let mut w = RowWriter::start(Box::new(sink.clone()), Same(3), RowFormat::Csv, words);
         let rows = 3 * CHUNK_ROWS + 7;
         for k in 0..rows {
             let k = k as f64;
             w.push(&[k, 0.1 * k, -1.0 / (k + 3.0)]).unwrap();
         }
-        assert_eq!(w.rows(), rows as u64);
-        w.finish().unwrap();
+        let done = w.finish().unwrap();
+        assert_eq!((done.rows, done.refused), (rows as u64, None));
         let text = String::from_utf8(sink.0.lock().unwrap().clone()).unwrap();
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(lines.len(), rows);
@@ -210,7 +276,7 @@ mod tests {
     #[test]
     fn npy_rows_are_the_values_bytes() {
         let sink = Shared::default();
-        let mut w = RowWriter::start(Box::new(sink.clone()), 2, RowFormat::Npy, words);
+        let mut w = RowWriter::start(Box::new(sink.clone()), Same(2), RowFormat::Npy, words);
         w.push(&[1.5, -2.25]).unwrap();
         w.finish().unwrap();
         let bytes = sink.0.lock().unwrap().clone();
@@ -224,18 +290,44 @@ mod tests {
     /// A write error stops the writer, and the command hears of it as its message.
     #[test]
     fn a_write_error_comes_back() {
-        let mut w = RowWriter::start(Box::new(FailsAfter(100)), 4, RowFormat::Csv, words);
-        let mut error = None;
+        let mut w = RowWriter::start(Box::new(FailsAfter(100)), Same(4), RowFormat::Csv, words);
         for k in 0..100 * CHUNK_ROWS {
-            if let Err(e) = w.push(&[k as f64; 4]) {
-                error = Some(e);
+            if w.push(&[k as f64; 4]).is_err() {
                 break;
             }
         }
-        let error = match error {
-            Some(e) => e,
-            None => w.finish().err().expect("the sink fails"),
-        };
+        let error = w.finish().err().expect("the sink fails");
         assert!(error.starts_with("io: gone"), "{error}");
+    }
+
+    /// A refused record ends the output before its row, with the source's reason; the rows
+    /// before it are all written, and the main side hears that the writer stopped.
+    #[test]
+    fn a_refused_record_ends_the_output_before_it() {
+        let sink = Shared::default();
+        let mut w = RowWriter::start(Box::new(sink.clone()), Same(2), RowFormat::Csv, words);
+        let refused_at = CHUNK_ROWS + 5;
+        let mut stopped = false;
+        for k in 0..100 * CHUNK_ROWS {
+            let first = if k == refused_at { -1.0 } else { k as f64 };
+            if w.push(&[first, 0.5]).is_err() {
+                stopped = true;
+                break;
+            }
+        }
+        assert!(stopped, "the writer stops taking records");
+        let done = w.finish().unwrap();
+        assert_eq!(done.rows, refused_at as u64);
+        assert_eq!(done.refused.as_deref(), Some("refused -1"));
+        let text = String::from_utf8(sink.0.lock().unwrap().clone()).unwrap();
+        assert_eq!(text.lines().count(), refused_at);
+        let last: Vec<f64> = text
+            .lines()
+            .last()
+            .unwrap()
+            .split(',')
+            .map(|v| v.parse().unwrap())
+            .collect();
+        assert_eq!(last, [(refused_at - 1) as f64, 0.5]);
     }
 }

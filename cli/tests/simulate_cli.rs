@@ -492,3 +492,65 @@ fn ctrl_c_during_a_run_leaves_only_whole_rows() {
     assert!(rows > 100, "{rows} rows");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The CSV's rows are the channels the run itself gives at each output state (its own
+/// `Simulation` stepped and sampled in order), value for value, though the writer thread
+/// evaluates them on a copy of the run: through a timeline entry (a collective ramp whose live
+/// value the copy must take at each row's time), in air, with rows every third step.
+#[test]
+fn simulate_rows_are_the_runs_own_samples() {
+    use rotorlab::models::helicopter::Simulation;
+    use rotorlab::scenario::Scenario;
+    let dir = std::env::temp_dir().join(format!("rotorlab-cli-samples-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let file = dir.join("ramp.toml");
+    let scenario_text = "extends = \"seed-in-air\"\n\
+        [run]\nduration = 0.12\n\
+        [[run.timeline]]\nat = 0.03\nkey = \"rotor.collective\"\nto = 0.3\nramp = 0.05\n";
+    std::fs::write(&file, scenario_text).expect("scenario written");
+    let out = dir.join("rows.csv");
+    let o = rotorlab(&[
+        "simulate",
+        file.to_str().expect("utf-8 path"),
+        "--every",
+        "3",
+        "--out",
+        out.to_str().expect("utf-8 path"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&out).expect("CSV written");
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().expect("number")).collect())
+        .collect();
+
+    let scenario = Scenario::from_file_toml(scenario_text).expect("the same scenario");
+    let mut sim = Simulation::new(&scenario).expect("builds");
+    let steps = (scenario.run.duration / scenario.run.dt).round() as usize;
+    let mut want = Vec::new();
+    let mut row = vec![0.0; sim.channel_names().len()];
+    sim.try_sample(&mut row).expect("t = 0 evaluates");
+    want.push(row.clone());
+    for k in 1..=steps {
+        sim.step().expect("steps");
+        if k % 3 == 0 {
+            sim.try_sample(&mut row).expect("evaluates");
+            want.push(row.clone());
+        }
+    }
+    assert_eq!(rows.len(), want.len());
+    let pitch = sim
+        .channel_names()
+        .iter()
+        .position(|n| n == "blade1_feather")
+        .expect("a pitch channel");
+    let (first, last) = (rows[0][pitch], rows[rows.len() - 1][pitch]);
+    assert!(
+        last - first > 0.1,
+        "the ramp raises the pitch: {first} → {last}"
+    );
+    for (k, (got, want)) in rows.iter().zip(&want).enumerate() {
+        assert_eq!(got, want, "row {k}");
+    }
+}

@@ -2,7 +2,7 @@
 //! writes every channel as CSV; `rotorlab channels SCENARIO` lists the channels with units.
 
 use super::args::{ScenarioArgs, load_scenario};
-use crate::row_writer::{RowFormat, RowWriter};
+use crate::row_writer::{RowFormat, RowSource, RowWriter};
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rotorlab::models::helicopter::Simulation;
@@ -177,9 +177,10 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         None => Box::new(BufWriter::with_capacity(SINK_BUFFER, std::io::stdout())),
     };
     // CSV: the header through the csv crate (it quotes a name that needs it); the rows, finite
-    // numbers only, go to a writer thread (shortest round-trip decimals into one reused line,
-    // no allocation per value or per row), which formats them while the run goes on. NPY: the
-    // header, then each row's raw float64 bytes, the same way.
+    // numbers only, are made from the run's states on a writer thread (a copy of the run set to
+    // each state evaluates the channels; shortest round-trip decimals into one reused line, no
+    // allocation per value or per row) while the run goes on. NPY: the header, then each row's
+    // raw float64 bytes, the same way.
     let sink = match &npy_header {
         Some(h) => {
             let mut sink = sink;
@@ -193,7 +194,14 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         }
     };
     let format = if npy { RowFormat::Npy } else { RowFormat::Csv };
-    let mut rows_out = RowWriter::start(sink, names.len(), format, io_error);
+    let sampler = Sampler {
+        sim: sim.clone(),
+        names: names.clone(),
+        spectrogram: spectrogram_index,
+        collected: Vec::new(),
+        speeds: Vec::new(),
+    };
+    let mut rows_out = RowWriter::start(sink, sampler, format, io_error);
     // About 19 characters a value (shortest round-trip decimals and a comma), or 8 bytes.
     let per_value = if npy { 8.0 } else { 19.0 };
     let estimate_mb = rows as f64 * names.len() as f64 * per_value / 1e6;
@@ -213,35 +221,21 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     }
     let started = Instant::now();
     let mut shown = false;
-    let mut buf = vec![0.0; names.len()];
-    let mut collected: Vec<f64> = Vec::new();
-    let mut speeds: Vec<f64> = Vec::new();
-    let mut write_row = |sim: &mut Simulation, out: &mut RowWriter| -> Result<(), RowError> {
-        // A row is written whole and finite, or not at all.
-        let time = sim.time();
-        sim.try_sample(&mut buf).map_err(|e| {
-            RowError::RunStopped(format!(
-                "the channels cannot be evaluated at t = {time:.4} s: {e}"
-            ))
-        })?;
-        if let Some(i) = buf.iter().position(|v| !v.is_finite()) {
-            return Err(RowError::RunStopped(format!(
-                "channel `{}` is {} at t = {time:.4} s: the run has left its physical \
-                     meaning; the CSV ends at the row before",
-                names[i], buf[i]
-            )));
-        }
-        out.push(&buf).map_err(RowError::Output)?;
-        if let Some(i) = spectrogram_index {
-            collected.push(buf[i]);
-            speeds.push(buf[1]);
-        }
-        Ok(())
+    let mut record = Vec::with_capacity(1 + sim.state().len());
+    let mut record_state = |sim: &Simulation, out: &mut RowWriter<Sampler>| {
+        record.clear();
+        record.push(sim.time());
+        record.extend_from_slice(sim.state());
+        out.push(&record)
     };
-    write_row(&mut sim, &mut rows_out).map_err(RowError::into_message)?;
+    // A writer that has stopped (a refused row, a write error) ends the run: finish() says why.
+    let mut writing = record_state(&sim, &mut rows_out).is_ok();
     let mut failure = None;
     let interrupt = crate::interrupt::Interrupt::install();
     for k in 1..=steps {
+        if !writing {
+            break;
+        }
         if interrupt.requested() {
             let output = match &args.out {
                 Some(p) => p.display().to_string(),
@@ -265,14 +259,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
             break;
         }
         if k % args.every as u64 == 0 {
-            match write_row(&mut sim, &mut rows_out) {
-                Ok(()) => {}
-                Err(RowError::Output(e)) => return Err(e),
-                Err(RowError::RunStopped(e)) => {
-                    failure = Some(with_cause(&sim, format!("the simulation stopped: {e}")));
-                    break;
-                }
-            }
+            writing = record_state(&sim, &mut rows_out).is_ok();
         }
         if k % 200 == 0 {
             if !shown && started.elapsed() > Duration::from_secs(1) {
@@ -284,8 +271,19 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         }
     }
     bar.finish_and_clear();
-    let written = rows_out.rows();
-    drop(rows_out.finish()?);
+    let done = rows_out.finish()?;
+    let written = done.rows;
+    if let Some(e) = done.refused {
+        // The refused row comes before any stop of the run: the rows were recorded before it.
+        failure = Some(if written == 0 {
+            e
+        } else {
+            with_cause(&done.source.sim, format!("the simulation stopped: {e}"))
+        });
+    }
+    let Sampler {
+        collected, speeds, ..
+    } = done.source;
     if let (true, Some(path)) = (npy && written != rows, &args.out) {
         // The run stopped early: the header's row count says how many rows it holds.
         let mut file = File::options()
@@ -324,19 +322,47 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     Ok(())
 }
 
-/// Why a CSV row was not written.
-enum RowError {
-    /// Writing failed (a closed pipe is [`crate::output::STDOUT_CLOSED`]).
-    Output(String),
-    /// The run has left its meaning (channels not finite or not evaluable): it stops here.
-    RunStopped(String),
+/// The channels of each recorded state ([time, state]), evaluated on the writer thread by a
+/// copy of the run set to that state: the same evaluation the run would make there.
+struct Sampler {
+    /// The copy of the run, set to each state in turn.
+    sim: Simulation,
+    names: Vec<String>,
+    /// The channel `--spectrogram` keeps, with the rotor speed beside it.
+    spectrogram: Option<usize>,
+    collected: Vec<f64>,
+    speeds: Vec<f64>,
 }
 
-impl RowError {
-    fn into_message(self) -> String {
-        match self {
-            RowError::Output(m) | RowError::RunStopped(m) => m,
+impl RowSource for Sampler {
+    fn record_len(&self) -> usize {
+        1 + self.sim.state().len()
+    }
+
+    fn row_len(&self) -> usize {
+        self.names.len()
+    }
+
+    /// A row is written whole and finite, or not at all.
+    fn row(&mut self, record: &[f64], row: &mut [f64]) -> Result<(), String> {
+        let (t, x) = (record[0], &record[1..]);
+        self.sim.set_state(t, x).map_err(|e| e.to_string())?;
+        let time = self.sim.time();
+        self.sim
+            .try_sample(row)
+            .map_err(|e| format!("the channels cannot be evaluated at t = {time:.4} s: {e}"))?;
+        if let Some(i) = row.iter().position(|v| !v.is_finite()) {
+            return Err(format!(
+                "channel `{}` is {} at t = {time:.4} s: the run has left its physical \
+                 meaning; the CSV ends at the row before",
+                self.names[i], row[i]
+            ));
         }
+        if let Some(i) = self.spectrogram {
+            self.collected.push(row[i]);
+            self.speeds.push(row[1]);
+        }
+        Ok(())
     }
 }
 

@@ -162,6 +162,13 @@ impl Simulation {
             }
         }
         self.steps += 1;
+        if !self.timeline.is_empty() {
+            // The inputs of the state reached: a sample at this time shows the timeline's values
+            // here (the ones the next step holds), not the last step's, as a copy of the run set
+            // to this state has them. The values were accepted at construction: a failure would
+            // recur, and be reported, at the next step.
+            let _ = self.apply_timeline(self.time());
+        }
         Ok(())
     }
 

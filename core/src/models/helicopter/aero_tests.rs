@@ -461,11 +461,11 @@ fn the_timeline_ramps_a_live_parameter_and_reset_restores_it() {
         sim.sample(&mut y);
         y[i]
     };
-    // The value applies from the step that starts at t: after the step from 0.199 s it is the
-    // ramp's value at 0.199 s.
+    // The value applies from the step that starts at t, and a sample at t shows it (the value
+    // the next step holds): at 0.2 s, the ramp's value at 0.2 s.
     assert!((at(&mut sim, 100) - 0.02).abs() < 1e-15);
     let mid = at(&mut sim, 100);
-    assert!((mid - (0.02 + 0.08 * 0.099 / 0.2)).abs() < 1e-12, "{mid}");
+    assert!((mid - (0.02 + 0.08 * 0.1 / 0.2)).abs() < 1e-12, "{mid}");
     assert!((at(&mut sim, 200) - 0.1).abs() < 1e-15);
     sim.reset();
     sim.sample(&mut y);
