@@ -13,7 +13,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
 use std::thread::JoinHandle;
 
-/// Records per chunk handed to the writer thread (about 200 KiB of values at 50 values each).
+/// The most records per chunk handed to the writer thread (about 200 KiB at 50 values each).
 const CHUNK_ROWS: usize = 512;
 
 /// Chunks in flight: a bound on the memory held when the writer falls behind (a slow disk), and
@@ -57,6 +57,8 @@ pub struct Stopped;
 /// A writer thread fed with records of a [`RowSource`].
 pub struct RowWriter<S> {
     record_len: usize,
+    /// Records per chunk.
+    per_chunk: usize,
     chunk: Vec<f64>,
     to_writer: Option<SyncSender<Vec<f64>>>,
     spare: Receiver<Vec<f64>>,
@@ -67,15 +69,19 @@ pub struct RowWriter<S> {
 }
 
 impl<S: RowSource> RowWriter<S> {
-    /// Starts the writer thread on `sink` with `source` making the rows. `io_error` turns a
-    /// write error into the command's message (a closed pipe into the quiet one).
+    /// Starts the writer thread on `sink` with `source` making the rows, handed over
+    /// `per_chunk` records at a time (1..=512; fewer when the records are far apart, so that the
+    /// writer meets a refused one soon after the run made it). `io_error` turns a write error
+    /// into the command's message (a closed pipe into the quiet one).
     pub fn start(
         sink: Box<dyn Write + Send>,
         source: S,
         format: RowFormat,
         io_error: fn(std::io::Error) -> String,
+        per_chunk: usize,
     ) -> Self {
         let record_len = source.record_len();
+        let per_chunk = per_chunk.clamp(1, CHUNK_ROWS);
         let (to_writer, from_main) = sync_channel::<Vec<f64>>(CHUNKS_IN_FLIGHT);
         let (give_back, spare) = sync_channel::<Vec<f64>>(CHUNKS_IN_FLIGHT + 1);
         let ended = Arc::new(AtomicBool::new(false));
@@ -87,7 +93,8 @@ impl<S: RowSource> RowWriter<S> {
         });
         Self {
             record_len,
-            chunk: Vec::with_capacity(CHUNK_ROWS * record_len),
+            per_chunk,
+            chunk: Vec::with_capacity(per_chunk * record_len),
             to_writer: Some(to_writer),
             spare,
             thread: Some(thread),
@@ -102,7 +109,7 @@ impl<S: RowSource> RowWriter<S> {
             return Err(Stopped);
         }
         self.chunk.extend_from_slice(record);
-        if self.chunk.len() >= CHUNK_ROWS * self.record_len.max(1) {
+        if self.chunk.len() >= self.per_chunk * self.record_len.max(1) {
             self.send()?;
         }
         Ok(())
@@ -115,7 +122,7 @@ impl<S: RowSource> RowWriter<S> {
                 v.clear();
                 v
             }
-            Err(_) => Vec::with_capacity(CHUNK_ROWS * self.record_len),
+            Err(_) => Vec::with_capacity(self.per_chunk * self.record_len),
         };
         let full = std::mem::replace(&mut self.chunk, next);
         match self.to_writer.as_ref().map(|tx| tx.send(full)) {
@@ -254,7 +261,13 @@ mod tests {
     #[test]
     fn writes_every_row_in_order() {
         let sink = Shared::default();
-        let mut w = RowWriter::start(Box::new(sink.clone()), Same(3), RowFormat::Csv, words);
+        let mut w = RowWriter::start(
+            Box::new(sink.clone()),
+            Same(3),
+            RowFormat::Csv,
+            words,
+            CHUNK_ROWS,
+        );
         let rows = 3 * CHUNK_ROWS + 7;
         for k in 0..rows {
             let k = k as f64;
@@ -276,7 +289,13 @@ mod tests {
     #[test]
     fn npy_rows_are_the_values_bytes() {
         let sink = Shared::default();
-        let mut w = RowWriter::start(Box::new(sink.clone()), Same(2), RowFormat::Npy, words);
+        let mut w = RowWriter::start(
+            Box::new(sink.clone()),
+            Same(2),
+            RowFormat::Npy,
+            words,
+            CHUNK_ROWS,
+        );
         w.push(&[1.5, -2.25]).unwrap();
         w.finish().unwrap();
         let bytes = sink.0.lock().unwrap().clone();
@@ -290,7 +309,13 @@ mod tests {
     /// A write error stops the writer, and the command hears of it as its message.
     #[test]
     fn a_write_error_comes_back() {
-        let mut w = RowWriter::start(Box::new(FailsAfter(100)), Same(4), RowFormat::Csv, words);
+        let mut w = RowWriter::start(
+            Box::new(FailsAfter(100)),
+            Same(4),
+            RowFormat::Csv,
+            words,
+            CHUNK_ROWS,
+        );
         for k in 0..100 * CHUNK_ROWS {
             if w.push(&[k as f64; 4]).is_err() {
                 break;
@@ -305,7 +330,13 @@ mod tests {
     #[test]
     fn a_refused_record_ends_the_output_before_it() {
         let sink = Shared::default();
-        let mut w = RowWriter::start(Box::new(sink.clone()), Same(2), RowFormat::Csv, words);
+        let mut w = RowWriter::start(
+            Box::new(sink.clone()),
+            Same(2),
+            RowFormat::Csv,
+            words,
+            CHUNK_ROWS,
+        );
         let refused_at = CHUNK_ROWS + 5;
         let mut stopped = false;
         for k in 0..100 * CHUNK_ROWS {
@@ -329,5 +360,29 @@ mod tests {
             .map(|v| v.parse().unwrap())
             .collect();
         assert_eq!(last, [(refused_at - 1) as f64, 0.5]);
+    }
+
+    /// Records handed over one at a time stop the run within a few records of a refused one
+    /// (the chunks in flight), not a chunk of 512 later.
+    #[test]
+    fn single_records_stop_the_run_soon_after_a_refusal() {
+        let sink = Shared::default();
+        let mut w = RowWriter::start(Box::new(sink.clone()), Same(1), RowFormat::Csv, words, 1);
+        let mut accepted_after = 0;
+        for k in 0..10 * CHUNK_ROWS {
+            let value = if k == 10 { -1.0 } else { k as f64 };
+            if w.push(&[value]).is_err() {
+                break;
+            }
+            if k > 10 {
+                accepted_after += 1;
+            }
+        }
+        assert!(
+            accepted_after <= CHUNKS_IN_FLIGHT + 2,
+            "{accepted_after} records after"
+        );
+        let done = w.finish().unwrap();
+        assert_eq!(done.rows, 10);
     }
 }

@@ -17,6 +17,11 @@ use std::time::{Duration, Instant};
 /// CSV run makes a few hundred system calls rather than tens of thousands.
 const SINK_BUFFER: usize = 1 << 20;
 
+/// Steps of the run per chunk of states handed to the writer thread (at most 512 states): the
+/// writer, which evaluates the channels, is never more than a few chunks behind the run, so a
+/// row it refuses stops the run soon after.
+const CHUNK_STEPS: usize = 512;
+
 /// The channel list printed by `--help` (the module documentation of
 /// `rotorlab::models::helicopter` has the same table).
 pub const CHANNEL_HELP: &str = "\
@@ -201,7 +206,8 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         collected: Vec::new(),
         speeds: Vec::new(),
     };
-    let mut rows_out = RowWriter::start(sink, sampler, format, io_error);
+    let per_chunk = CHUNK_STEPS / args.every.max(1);
+    let mut rows_out = RowWriter::start(sink, sampler, format, io_error, per_chunk);
     // About 19 characters a value (shortest round-trip decimals and a comma), or 8 bytes.
     let per_value = if npy { 8.0 } else { 19.0 };
     let estimate_mb = rows as f64 * names.len() as f64 * per_value / 1e6;
