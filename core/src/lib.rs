@@ -1,7 +1,8 @@
 //! RotorLab core: the physics and analysis behind the rotorcraft-dynamics teaching simulator.
 //!
-//! Everything here is plain Rust with no I/O, no rendering and no threads, so the same code
-//! runs natively (tests, benchmarks, the `rotorlab` CLI) and in the browser (wasm32).
+//! Everything here is plain Rust with no I/O and no rendering, so the same code runs natively
+//! (tests, benchmarks, the `rotorlab` CLI) and in the browser (wasm32); the sweeps spread their
+//! points over the cores natively and run on the calling thread in wasm.
 //! SI units throughout; angles in radians.
 //!
 //! | module | job |
@@ -15,6 +16,7 @@
 //! | [`analysis`] | linearization, modes, root locus, multi-blade coordinates, Floquet |
 //! | [`signal`] | windows, STFT, streaming spectrogram, order analysis |
 //! | [`scenario`] | the serde scenario schema, validation and the embedded presets |
+//! | [`trig`] | sin and cos together, the same on every target |
 
 pub mod aero;
 pub mod analysis;
@@ -25,3 +27,4 @@ pub mod multibody;
 pub mod scenario;
 pub mod signal;
 pub mod spatial;
+pub mod trig;

@@ -301,7 +301,7 @@ fn revolute_kinematics<const K: usize>(
 ) {
     let k = K;
     let p = model.parents[i];
-    let (sn, c) = q[model.q_start[i]].sin_cos();
+    let (sn, c) = crate::trig::sin_cos(q[model.q_start[i]]);
     let s = sign * sn;
     data.joint_cs[i] = (c, s);
     let place = &model.placements[i];

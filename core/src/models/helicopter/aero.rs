@@ -92,7 +92,7 @@ pub(crate) fn rotor_loads(
     // center).
     let gradient = match (a.inflow, a.gradient) {
         (Some(i), true) => {
-            let (s, co) = hub_angle.sin_cos();
+            let (s, co) = crate::trig::sin_cos(hub_angle);
             let e1 = r_hub * Vector3::new(co, -s, 0.0);
             let e2 = shaft.cross(&e1);
             Some((i, e1, e2, e1 * c[i + 1] + e2 * c[i + 2]))

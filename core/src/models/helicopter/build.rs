@@ -123,7 +123,7 @@ impl RotorLayout {
         if sw.cyclic_c != 0.0 || sw.cyclic_s != 0.0 || p.hhc_amplitude != 0.0 {
             let n = self.blades.len() as f64;
             let psi = q[self.hub.q] + TAU * k as f64 / n - std::f64::consts::PI;
-            let (s, c) = (psi + p.phase).sin_cos();
+            let (s, c) = crate::trig::sin_cos(psi + p.phase);
             theta += sw.cyclic_c * c + sw.cyclic_s * s;
             theta += p.hhc_amplitude * (p.hhc_harmonic as f64 * psi + p.hhc_phase).cos();
         }
@@ -197,7 +197,7 @@ fn model_error(e: crate::multibody::ModelError) -> ScenarioError {
 
 /// Rotation matrix about z by `a` (child → parent).
 fn rot_z(a: f64) -> Matrix3<f64> {
-    let (s, c) = a.sin_cos();
+    let (s, c) = crate::trig::sin_cos(a);
     Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
 }
 

@@ -72,7 +72,7 @@ pub(crate) fn euler_zyx(r: &Matrix3<f64>) -> [f64; 3] {
 
 /// Euler-angle rates from body rates ω_b = (p, q, r), rad/s.
 fn euler_rates(roll: f64, pitch: f64, w: &Vector3<f64>) -> [f64; 3] {
-    let (sr, cr) = roll.sin_cos();
+    let (sr, cr) = crate::trig::sin_cos(roll);
     let cp = pitch.cos().max(1e-9);
     let tp = pitch.tan();
     [
@@ -617,7 +617,7 @@ impl Helicopter {
                 }
             }
             let force_w = Vector3::new(load[0], load[1], load[2]) + f_in;
-            let (sy, cy) = yaw.sin_cos();
+            let (sy, cy) = crate::trig::sin_cos(yaw);
             let torque_w = rm.column(0) * load[3]
                 + Vector3::new(-sy, cy, 0.0) * load[4]
                 + Vector3::z() * load[5];

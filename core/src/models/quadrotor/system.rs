@@ -336,7 +336,7 @@ impl Quadrotor {
                 let thrust = m * (g + l.altitude_kp * e.z + l.altitude_kd * de.z) / tilt;
                 let ax = l.position_kp * e.x + l.position_kd * de.x;
                 let ay = l.position_kp * e.y + l.position_kd * de.y;
-                let (s, co) = yaw.sin_cos();
+                let (s, co) = crate::trig::sin_cos(yaw);
                 let lim = c.max_tilt;
                 let gg = g.max(1e-9);
                 let pitch_ref = ((ax * co + ay * s) / gg).clamp(-lim, lim);

@@ -106,7 +106,7 @@ pub fn rates(
 ) -> IdentifiedRates {
     let id = &p.identified;
     let (lm, lt) = (p.beam.main_arm, p.beam.tail_arm);
-    let (s, c) = av.sin_cos();
+    let (s, c) = crate::trig::sin_cos(av);
     let (main_acc, main_torque) = motor(
         id,
         id.main_gain,

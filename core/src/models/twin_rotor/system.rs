@@ -74,7 +74,7 @@ impl BeamCoefficients {
 
     /// J_h(αv) = D sin²αv + E cos²αv + F, the inertia about the vertical, kg·m².
     pub fn jh(&self, pitch: f64) -> f64 {
-        let (s, c) = pitch.sin_cos();
+        let (s, c) = crate::trig::sin_cos(pitch);
         self.d * s * s + self.e * c * c + self.f
     }
 
@@ -85,7 +85,7 @@ impl BeamCoefficients {
 
     /// Gravity moment about the pitch axis g[(A − B) cos αv − C sin αv], N·m.
     pub fn gravity_moment(&self, g: f64, pitch: f64) -> f64 {
-        let (s, c) = pitch.sin_cos();
+        let (s, c) = crate::trig::sin_cos(pitch);
         g * ((self.a - self.b) * c - self.c * s)
     }
 }
@@ -271,7 +271,7 @@ impl TwinRotor {
             x[TAIL_SPEED],
         );
         let u = self.motor_voltages(t, x);
-        let (s, c) = av.sin_cos();
+        let (s, c) = crate::trig::sin_cos(av);
         let (main, tail) = (&p.main, &p.tail);
         let wm_dot = Self::speed_rate(main, u[0], wm);
         let wt_dot = Self::speed_rate(tail, u[1], wt);
