@@ -198,8 +198,8 @@ pub fn state_jacobian<S: System + ?Sized>(
         sys.retract(x0, &dx, &mut xp);
         dx[j] = -h;
         sys.retract(x0, &dx, &mut xm);
-        sys.tangent_derivative(t, &xp, &mut fp)?;
-        sys.tangent_derivative(t, &xm, &mut fm)?;
+        sys.tangent_derivative_reusing(t, &xp, &mut fp)?;
+        sys.tangent_derivative_reusing(t, &xm, &mut fm)?;
         fill_column(
             a,
             j,

@@ -181,3 +181,78 @@ fn chain_mode_labels_follow_energy() {
     let spinning = modes_of(&a, &dofs, 2.0).unwrap();
     assert!((spinning[0].per_rev.unwrap() - lo / 2.0).abs() < 1e-9);
 }
+
+/// The state Jacobian reuses a held configuration's multibody work for its velocity and
+/// controller columns ([`System::tangent_derivative_reusing`]); it is the central difference of
+/// fresh evaluations to the rounding of the two derivatives over the step: per column
+/// |ΔA| ≤ 64 ε max‖f(x ± h e_j)‖∞ / h. The fully articulated seed helicopter in vacuum and the
+/// five-blade rotor of paper 001 in air (blade-element loads from the body velocities).
+#[test]
+fn the_state_jacobian_with_reuse_is_the_fresh_central_difference() {
+    use crate::integrate::System;
+    use crate::models::helicopter::Helicopter;
+    use crate::scenario::Scenario;
+    let mut full = Scenario::preset("seed-spinup").unwrap();
+    for (k, v) in [
+        ("rotor.speed.omega_set", "44.4"),
+        ("rotor.flap.mode", "free"),
+        ("rotor.lag.mode", "free"),
+        ("rotor.feather.mode", "free"),
+        ("rotor.feather.stiffness", "1e5"),
+        ("rotor.lag.damping", "2000"),
+        ("tail_rotor.enabled", "true"),
+    ] {
+        full.set(k, v).unwrap();
+    }
+    let in_air = Scenario::preset("five-blade-001").unwrap();
+    for s in [full, in_air] {
+        let mut h = Helicopter::new(&s).unwrap();
+        let x0 = h.initial_state();
+        let n = h.tangent_len();
+        let rel = LinearizeOptions::default().rel_step;
+        let mut a = DMatrix::zeros(n, n);
+        state_jacobian(
+            &mut h,
+            0.0,
+            &x0,
+            rel,
+            |h, j| h.tangent_scale(&x0, j),
+            &mut a,
+        )
+        .unwrap();
+        let (mut xp, mut xm) = (x0.clone(), x0.clone());
+        let (mut fp, mut fm) = (vec![0.0; n], vec![0.0; n]);
+        let mut reused = 0;
+        for j in 0..n {
+            let step = rel * h.tangent_scale(&x0, j).max(1.0);
+            let mut dx = vec![0.0; n];
+            dx[j] = step;
+            h.retract(&x0, &dx, &mut xp);
+            dx[j] = -step;
+            h.retract(&x0, &dx, &mut xm);
+            h.tangent_derivative(0.0, &xp, &mut fp).unwrap();
+            h.tangent_derivative(0.0, &xm, &mut fm).unwrap();
+            let f_max = fp.iter().chain(&fm).fold(0.0f64, |m, v| m.max(v.abs()));
+            let tol = 64.0 * f64::EPSILON * f_max / step;
+            let mut differs = false;
+            for r in 0..n {
+                let fresh = (fp[r] - fm[r]) / (2.0 * step);
+                let d = (a[(r, j)] - fresh).abs();
+                assert!(
+                    d <= tol,
+                    "{}: A[{r}, {j}] {} against {fresh} fresh (tolerance {tol:e})",
+                    s.name,
+                    a[(r, j)]
+                );
+                differs |= d > 0.0;
+            }
+            reused += usize::from(differs);
+        }
+        // The reuse took place (a column from reused work differs in its last bits somewhere).
+        assert!(
+            reused > 0,
+            "{}: no column differs from the fresh one",
+            s.name
+        );
+    }
+}

@@ -53,6 +53,19 @@ pub trait System {
         self.derivative(t, x, out)
     }
 
+    /// [`System::tangent_derivative`] that may keep the work of the previous evaluation which
+    /// depends only on the configuration when `x` has the same configuration, e.g. for the
+    /// columns of a Jacobian that move only velocities: the same derivative up to rounding.
+    /// Default: [`System::tangent_derivative`].
+    fn tangent_derivative_reusing(
+        &mut self,
+        t: f64,
+        x: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), SystemError> {
+        self.tangent_derivative(t, x, out)
+    }
+
     /// Name of state component `i` (for errors and exports). Default `"x{i}"`.
     fn state_name(&self, i: usize) -> String {
         format!("x{i}")

@@ -275,6 +275,14 @@ impl System for AnyModel {
     ) -> Result<(), SystemError> {
         each!(self, m => System::tangent_derivative(&mut **m, t, x, out))
     }
+    fn tangent_derivative_reusing(
+        &mut self,
+        t: f64,
+        x: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), SystemError> {
+        each!(self, m => System::tangent_derivative_reusing(&mut **m, t, x, out))
+    }
     fn state_name(&self, i: usize) -> String {
         each!(self, m => System::state_name(&**m, i))
     }

@@ -48,6 +48,13 @@ pub struct Data {
     pub(crate) gravity: Vector3<f64>,
     /// `joint_cs[i]`: (cos, ±sin) of a revolute joint about ±e_k, from the kinematics.
     pub(crate) joint_cs: Vec<(f64, f64)>,
+    /// The configuration q (nq) whose position passes (`x_up`, `x_world`, `joint_cs`) and
+    /// articulated inertias (`ia` as pass 2 leaves it, `u_vec`, `d_inv`, `chol`) this workspace
+    /// holds, when `configured` is set.
+    pub(crate) configured_q: Vec<f64>,
+    /// Whether the last forward dynamics succeeded at `configured_q` with nothing since that
+    /// overwrote its position passes (a later `forward_kinematics` clears it).
+    pub(crate) configured: bool,
 }
 
 impl Data {
@@ -75,7 +82,20 @@ impl Data {
             tau_total: vec![0.0; nv],
             gravity: model.gravity(),
             joint_cs: vec![(1.0, 0.0); n],
+            configured_q: vec![0.0; model.nq()],
+            configured: false,
         }
+    }
+
+    /// Whether this workspace holds the position passes and articulated inertias of its model
+    /// at exactly the configuration `q` (bit for bit), from a successful forward dynamics there:
+    /// then [`super::forward_dynamics_at_held_configuration`] needs only the velocity passes.
+    pub fn holds_configuration(&self, q: &[f64]) -> bool {
+        self.configured
+            && q.len() == self.configured_q.len()
+            && q.iter()
+                .zip(&self.configured_q)
+                .all(|(a, b)| a.to_bits() == b.to_bits())
     }
 
     /// Sets every external wrench to zero.

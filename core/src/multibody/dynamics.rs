@@ -91,34 +91,35 @@ fn check_finite(
 /// Joint transform X_J(q) and joint velocity v_J = S q̇ of body `id`, successor coordinates.
 #[inline]
 fn joint_motion(kind: Kind, q: &[f64], v: &[f64], qi: usize, vi: usize) -> (Transform, MotionVec) {
+    let x = match kind {
+        Kind::Revolute(u) => Transform::rotation_about_unit(&u, q[qi]),
+        Kind::Prismatic(u) => Transform::translation(u.into_inner() * q[qi]),
+        Kind::Free => Transform {
+            rot: quat_at(q, qi + 3).to_rotation_matrix().matrix().transpose(),
+            trans: Vector3::new(q[qi], q[qi + 1], q[qi + 2]),
+        },
+        Kind::Fixed | Kind::World => Transform::identity(),
+    };
+    (x, joint_velocity(kind, v, vi))
+}
+
+/// Joint velocity v_J = S q̇ of body `id` ([`joint_motion`]'s second part).
+#[inline]
+fn joint_velocity(kind: Kind, v: &[f64], vi: usize) -> MotionVec {
     match kind {
-        Kind::Revolute(u) => (
-            Transform::rotation_about_unit(&u, q[qi]),
-            MotionVec {
-                ang: u.into_inner() * v[vi],
-                lin: Vector3::zeros(),
-            },
-        ),
-        Kind::Prismatic(u) => (
-            Transform::translation(u.into_inner() * q[qi]),
-            MotionVec {
-                ang: Vector3::zeros(),
-                lin: u.into_inner() * v[vi],
-            },
-        ),
-        Kind::Free => {
-            let r = quat_at(q, qi + 3);
-            let x = Transform {
-                rot: r.to_rotation_matrix().matrix().transpose(),
-                trans: Vector3::new(q[qi], q[qi + 1], q[qi + 2]),
-            };
-            let vj = MotionVec {
-                ang: Vector3::new(v[vi], v[vi + 1], v[vi + 2]),
-                lin: Vector3::new(v[vi + 3], v[vi + 4], v[vi + 5]),
-            };
-            (x, vj)
-        }
-        Kind::Fixed | Kind::World => (Transform::identity(), MotionVec::ZERO),
+        Kind::Revolute(u) => MotionVec {
+            ang: u.into_inner() * v[vi],
+            lin: Vector3::zeros(),
+        },
+        Kind::Prismatic(u) => MotionVec {
+            ang: Vector3::zeros(),
+            lin: u.into_inner() * v[vi],
+        },
+        Kind::Free => MotionVec {
+            ang: Vector3::new(v[vi], v[vi + 1], v[vi + 2]),
+            lin: Vector3::new(v[vi + 3], v[vi + 4], v[vi + 5]),
+        },
+        Kind::Fixed | Kind::World => MotionVec::ZERO,
     }
 }
 
@@ -241,6 +242,20 @@ impl<'a> UpRotation<'a> {
         }
     }
 
+    /// X⁻¹ m for X = (E, r): [Eᵀ ω; Eᵀ v + r × Eᵀ ω].
+    #[inline(always)]
+    fn inv_apply_motion(&self, r: &Vector3<f64>, shift: ShiftKind, m: &MotionVec) -> MotionVec {
+        let ang = self.apply_tr(&m.ang);
+        let lin = self.apply_tr(&m.lin);
+        MotionVec {
+            lin: match shift {
+                ShiftKind::None => lin,
+                _ => lin + r.cross(&ang),
+            },
+            ang,
+        }
+    }
+
     /// Xᵀ f for X = (E, r): [Eᵀ n + r × Eᵀ f; Eᵀ f].
     #[inline(always)]
     fn inv_apply_force(&self, r: &Vector3<f64>, shift: ShiftKind, f: &ForceVec) -> ForceVec {
@@ -259,6 +274,7 @@ impl<'a> UpRotation<'a> {
 /// Position and velocity stages: x_up, world transforms, body velocities v, velocity-product
 /// accelerations c and body-axis gravity. `q`: nq entries, `v`: nv entries (panics on other lengths).
 pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) {
+    data.configured = false;
     for &i in &model.by_depth {
         if let (Kind::Revolute(_), Some((k, sign))) = (model.kinds[i], model.axis_index[i]) {
             match k {
@@ -286,6 +302,68 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) 
         data.x_up[i] = x_up;
         data.x_world[i] = x_world;
     }
+}
+
+/// [`forward_kinematics`] where `data` holds the configuration `q` already
+/// ([`Data::holds_configuration`]): only the velocity stage runs again (body velocities v and
+/// velocity-product accelerations c from the kept transforms), with the same values as the full
+/// stage; otherwise the full [`forward_kinematics`]. A following
+/// [`forward_dynamics_from_kinematics`] then runs only the velocity passes of the dynamics.
+pub fn kinematics_at_held_configuration(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) {
+    if !data.holds_configuration(q) {
+        forward_kinematics(model, data, q, v);
+        return;
+    }
+    for &i in &model.by_depth {
+        if let (Kind::Revolute(_), Some((k, sign))) = (model.kinds[i], model.axis_index[i]) {
+            match k {
+                0 => revolute_velocity::<0>(model, data, v, i, sign),
+                1 => revolute_velocity::<1>(model, data, v, i, sign),
+                _ => revolute_velocity::<2>(model, data, v, i, sign),
+            }
+            continue;
+        }
+        let p = model.parents[i];
+        let vj = joint_velocity(model.kinds[i], v, model.v_start[i]);
+        let vi = if p == WORLD {
+            vj
+        } else {
+            data.x_up[i].apply_motion(&data.v[p]) + vj
+        };
+        data.c[i] = vi.cross_motion(&vj);
+        data.v[i] = vi;
+    }
+}
+
+/// The velocity part of [`revolute_kinematics`], from the joint's kept (cos, ±sin).
+#[inline(always)]
+fn revolute_velocity<const K: usize>(
+    model: &Model,
+    data: &mut Data,
+    v: &[f64],
+    i: usize,
+    sign: f64,
+) {
+    let p = model.parents[i];
+    let w = sign * v[model.v_start[i]];
+    let vi = if p == WORLD {
+        let mut ang = Vector3::zeros();
+        ang[K] = w;
+        MotionVec {
+            ang,
+            lin: Vector3::zeros(),
+        }
+    } else {
+        let up = UpRotation::new(model, i, K, data.joint_cs[i]);
+        let mut vi = up.apply_motion(&model.placements[i].trans, model.place_shift[i], &data.v[p]);
+        vi.ang[K] += w;
+        vi
+    };
+    data.c[i] = MotionVec {
+        ang: cross_axis(&vi.ang, K, w),
+        lin: cross_axis(&vi.lin, K, w),
+    };
+    data.v[i] = vi;
 }
 
 /// [`forward_kinematics`] of one revolute body about ±e_k of its joint frame: E_J mixes two rows
@@ -453,10 +531,12 @@ pub fn forward_dynamics(
     articulated_body(model, data, q, v, tau)
 }
 
-/// [`forward_dynamics`] for a caller that has run [`forward_kinematics`] on (q, v) already, e.g.
-/// to compute external loads from the body velocities (blade-element aerodynamics) before the
-/// dynamics: the same passes, without the kinematics again. `data` must hold the kinematics of
-/// exactly this (q, v).
+/// [`forward_dynamics`] for a caller that has run [`forward_kinematics`] (or
+/// [`kinematics_at_held_configuration`]) on (q, v) already, e.g. to compute external loads from
+/// the body velocities (blade-element aerodynamics) before the dynamics: the same passes,
+/// without the kinematics again. `data` must hold the kinematics of exactly this (q, v). When it
+/// also holds the articulated inertias at q (kinematics at a held configuration), only the
+/// velocity passes run: see [`forward_dynamics_at_held_configuration`].
 pub fn forward_dynamics_from_kinematics(
     model: &Model,
     data: &mut Data,
@@ -465,7 +545,35 @@ pub fn forward_dynamics_from_kinematics(
     tau: &[f64],
 ) -> Result<(), DynamicsError> {
     check_inputs(model, data, q, v, tau)?;
-    articulated_body(model, data, q, v, tau)
+    if data.configured {
+        articulated_bias(model, data, q, v, tau)
+    } else {
+        articulated_body(model, data, q, v, tau)
+    }
+}
+
+/// [`forward_dynamics`] reusing what depends on the configuration alone when `data` holds `q`
+/// ([`Data::holds_configuration`]: the last forward dynamics on this model succeeded at exactly
+/// this q): the transforms and articulated inertias are kept and only the velocities, the
+/// passive and bias forces and the accelerations are computed again at (q, v, τ, f_ext), about a
+/// third of the work. For a Jacobian's columns that move only velocities or controller states.
+/// Otherwise the full [`forward_dynamics`]. The accelerations are `forward_dynamics`'s up to
+/// rounding: a revolute joint about a body axis passes its bias force to its parent by another
+/// association of the same products, Xᵀ (p + U u / D) + (Xᵀ I_red X)(X⁻¹ c).
+pub fn forward_dynamics_at_held_configuration(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+    v: &[f64],
+    tau: &[f64],
+) -> Result<(), DynamicsError> {
+    check_inputs(model, data, q, v, tau)?;
+    kinematics_at_held_configuration(model, data, q, v);
+    if data.configured {
+        articulated_bias(model, data, q, v, tau)
+    } else {
+        articulated_body(model, data, q, v, tau)
+    }
 }
 
 /// The lengths of q, v and τ, and every input finite (f_ext included).
@@ -607,7 +715,106 @@ fn articulated_body(
         }
     }
 
-    // Pass 3 (root to leaves): accelerations, with gravity as the base acceleration −g.
+    accelerations(model, data)?;
+    data.configured_q.copy_from_slice(q);
+    data.configured = true;
+    Ok(())
+}
+
+/// The passes of [`articulated_body`] that depend on the velocities, at the configuration
+/// `data` holds: passive and bias forces, the bias forces' pass from the leaves with the kept
+/// articulated inertias, and the accelerations.
+fn articulated_bias(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+    v: &[f64],
+    tau: &[f64],
+) -> Result<(), DynamicsError> {
+    passive_forces(model, data, q, v);
+    for k in 0..model.nv() {
+        data.tau_total[k] = tau[k] + data.tau_passive[k];
+    }
+    for i in 1..model.n_bodies() {
+        let vi = data.v[i];
+        data.pa[i] = if model.massless[i] {
+            -data.f_ext[i]
+        } else {
+            vi.cross_force(&model.inertias[i].mul_motion(&vi)) - data.f_ext[i]
+        };
+    }
+    for &i in model.by_depth.iter().rev() {
+        let p = model.parents[i];
+        let vi = model.v_start[i];
+        if let (Kind::Revolute(_), Some((k, sign))) = (model.kinds[i], model.axis_index[i]) {
+            match k {
+                0 => revolute_bias::<0>(model, data, i, sign),
+                1 => revolute_bias::<1>(model, data, i, sign),
+                _ => revolute_bias::<2>(model, data, i, sign),
+            }
+            continue;
+        }
+        match model.kinds[i] {
+            Kind::Revolute(s) | Kind::Prismatic(s) => {
+                let sp = match model.kinds[i] {
+                    Kind::Revolute(_) => s.dot(&data.pa[i].ang),
+                    _ => s.dot(&data.pa[i].lin),
+                };
+                let u = data.tau_total[vi] - sp;
+                data.u[i] = u;
+                if p != WORLD {
+                    let (u_vec, d_inv) = (data.u_vec[i], data.d_inv[i]);
+                    let mut ia_red = data.ia[i];
+                    ia_red.sub_outer(&u_vec, d_inv);
+                    let pa = data.pa[i] + ia_red.mul_motion(&data.c[i]) + u_vec * (u * d_inv);
+                    let pa_p = data.x_up[i].inv_apply_force(&pa);
+                    data.pa[p] += pa_p;
+                }
+            }
+            Kind::Free => {
+                let t6 = Vector6::from_column_slice(&data.tau_total[vi..vi + 6]);
+                data.u6[i] = t6 - data.pa[i].to_vector6();
+                if p != WORLD {
+                    let pa_p = data.x_up[i].inv_apply_force(&ForceVec::from_vector6(&t6));
+                    data.pa[p] += pa_p;
+                }
+            }
+            Kind::Fixed => {
+                if p != WORLD {
+                    let pa = data.pa[i] + data.ia[i].mul_motion(&data.c[i]);
+                    let pa_p = data.x_up[i].inv_apply_force(&pa);
+                    data.pa[p] += pa_p;
+                }
+            }
+            Kind::World => {}
+        }
+    }
+    accelerations(model, data)
+}
+
+/// The bias-force part of [`revolute_about_axis`] with its kept U, D and projected inertia,
+/// which pass 2 left in the parent's axes: Xᵀ (p + I_red c + U u / D) as
+/// Xᵀ (p + U u / D) + (Xᵀ I_red X)(X⁻¹ c).
+#[inline(always)]
+fn revolute_bias<const K: usize>(model: &Model, data: &mut Data, i: usize, sign: f64) {
+    let p = model.parents[i];
+    let u = data.tau_total[model.v_start[i]] - sign * data.pa[i].ang[K];
+    data.u[i] = u;
+    if p == WORLD {
+        return;
+    }
+    let place = &model.placements[i];
+    let shift = model.place_shift[i];
+    let up = UpRotation::new(model, i, K, data.joint_cs[i]);
+    let pa = data.pa[i] + data.u_vec[i] * (u * data.d_inv[i]);
+    let c_parent = up.inv_apply_motion(&place.trans, shift, &data.c[i]);
+    let pa_p = up.inv_apply_force(&place.trans, shift, &pa) + data.ia[i].mul_motion(&c_parent);
+    data.pa[p] += pa_p;
+}
+
+/// Pass 3 of the articulated-body algorithm (root to leaves): the accelerations from U, D, u
+/// (and the free joints' factors), with gravity as the base acceleration −g.
+fn accelerations(model: &Model, data: &mut Data) -> Result<(), DynamicsError> {
     data.gravity = model.gravity;
     data.a[WORLD] = MotionVec {
         ang: Vector3::zeros(),

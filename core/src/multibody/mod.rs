@@ -40,8 +40,9 @@ mod system;
 
 pub use self::data::Data;
 pub use self::dynamics::{
-    DynamicsError, SINGULAR_PIVOT, forward_dynamics, forward_dynamics_from_kinematics,
-    forward_kinematics, passive_forces,
+    DynamicsError, SINGULAR_PIVOT, forward_dynamics, forward_dynamics_at_held_configuration,
+    forward_dynamics_from_kinematics, forward_kinematics, kinematics_at_held_configuration,
+    passive_forces,
 };
 pub use self::energy::{center_of_mass, kinetic_energy, potential_energy, total_momentum};
 pub use self::model::{

@@ -7,8 +7,9 @@ use super::labels::{BodyKind, DofLabel, RotorKind, TangentLabel};
 use crate::control::{Pid, PidState};
 use crate::integrate::{System, SystemError};
 use crate::multibody::{
-    Data, DynamicsError, Model, forward_dynamics, forward_dynamics_from_kinematics,
-    forward_kinematics, total_momentum,
+    Data, DynamicsError, Model, forward_dynamics, forward_dynamics_at_held_configuration,
+    forward_dynamics_from_kinematics, forward_kinematics, kinematics_at_held_configuration,
+    total_momentum,
 };
 use crate::scenario::{
     GearAxis, HelicopterParams, HoldAxis, Mount, Scenario, ScenarioError, SpeedMode,
@@ -473,7 +474,7 @@ impl Helicopter {
         tangent: bool,
     ) -> Result<(), SystemError> {
         self.check_hinge_range(&x[..self.model.nq()])?;
-        self.evaluate_unguarded(t, x, dx, tangent)
+        self.evaluate_unguarded(t, x, dx, tangent, Reuse::Nothing)
     }
 
     /// [`Helicopter::evaluate`] without the lag guard: the sensors of a state the integrator
@@ -484,6 +485,7 @@ impl Helicopter {
         x: &[f64],
         dx: &mut [f64],
         tangent: bool,
+        reuse: Reuse,
     ) -> Result<(), SystemError> {
         let (nq, nv) = (self.model.nq(), self.model.nv());
         let (q, rest) = x.split_at(nq);
@@ -540,8 +542,13 @@ impl Helicopter {
         // Aerodynamics needs the body velocities first; the dynamics then reuse the kinematics.
         let aero =
             layout.main.aero.is_some() || layout.tail.as_ref().is_some_and(|t| t.aero.is_some());
+        let held = reuse == Reuse::Configuration;
         if aero {
-            forward_kinematics(model, data, q, v);
+            if held {
+                kinematics_at_held_configuration(model, data, q, v);
+            } else {
+                forward_kinematics(model, data, q, v);
+            }
             let collective = [
                 inputs[1],
                 if layout.tail.is_some() {
@@ -632,6 +639,8 @@ impl Helicopter {
 
         let result = if aero {
             forward_dynamics_from_kinematics(model, data, q, v, tau)
+        } else if held {
+            forward_dynamics_at_held_configuration(model, data, q, v, tau)
         } else {
             forward_dynamics(model, data, q, v, tau)
         };
@@ -700,6 +709,17 @@ fn droop_stops(r: &RotorLayout, omega: f64, q: &[f64], v: &[f64], tau: &mut [f64
     }
 }
 
+/// What an evaluation may keep from the previous one.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Reuse {
+    /// Nothing: every pass from the state (the integrators' and the sensors' evaluations).
+    Nothing,
+    /// The multibody work that depends on the configuration alone, when the configuration is
+    /// bit for bit the previous evaluation's (see
+    /// [`forward_dynamics_at_held_configuration`]).
+    Configuration,
+}
+
 impl System for Helicopter {
     fn state_len(&self) -> usize {
         self.model.nq() + self.model.nv() + self.layout.nc
@@ -747,6 +767,16 @@ impl System for Helicopter {
         out: &mut [f64],
     ) -> Result<(), SystemError> {
         self.evaluate(t, x, out, true)
+    }
+
+    fn tangent_derivative_reusing(
+        &mut self,
+        t: f64,
+        x: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), SystemError> {
+        self.check_hinge_range(&x[..self.model.nq()])?;
+        self.evaluate_unguarded(t, x, out, true, Reuse::Configuration)
     }
 
     fn state_name(&self, i: usize) -> String {

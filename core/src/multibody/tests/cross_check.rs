@@ -198,7 +198,7 @@ fn bodies_by_depth_put_every_parent_first_and_keep_siblings_in_order() {
 /// A floating base with two hinge chains whose placements reach every case of the hinge path:
 /// joint axes ±e_x, ±e_y, ±e_z; placement rotations about e_x, e_y (a real angle) and general;
 /// offsets general, along an axis and none below another hinge; a massless link.
-fn hinge_cases_tree() -> Model {
+pub(super) fn hinge_cases_tree() -> Model {
     let mut b = ModelBuilder::new(Vector3::new(0.0, 0.0, -G));
     let base = b
         .add_body(spec(

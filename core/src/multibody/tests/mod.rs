@@ -2,6 +2,7 @@
 
 mod common;
 mod cross_check;
+mod held_configuration;
 mod pendulum;
 mod reactions;
 mod rigid_body;
