@@ -146,6 +146,37 @@ fn overlaps(prev: &DMatrix<C64>, cur: &DMatrix<C64>) -> faer::Mat<C64> {
     p.adjoint() * c
 }
 
+/// The tracking costs c_{ji} (row j: branch j of the previous step, column i: eigenpair i of
+/// this one, row-major n×n) from the previous eigenvalues `prev`, this step's `cur`, the overlaps
+/// v_jᴴ w_i and the eigenvalue scale s. Built a column i at a time, where the previous values and
+/// the overlaps are contiguous (so the moduli vectorize), then transposed.
+fn tracking_costs(prev: &[C64], cur: &[C64], overlap: &faer::Mat<C64>, scale: f64) -> Vec<f64> {
+    let n = prev.len();
+    let (prev_re, prev_im): (Vec<f64>, Vec<f64>) = prev.iter().map(|l| (l.re, l.im)).unzip();
+    let mut by_column = vec![0.0; n * n];
+    for (i, out) in by_column.chunks_exact_mut(n.max(1)).enumerate().take(n) {
+        let li = cur[i];
+        let ov = overlap
+            .col(i)
+            .try_as_col_major()
+            .expect("a faer Mat's columns are contiguous");
+        let ov = ov.as_slice();
+        for j in 0..n {
+            let (dre, dim) = (li.re - prev_re[j], li.im - prev_im[j]);
+            let dl = (dre * dre + dim * dim).sqrt() / scale;
+            let sim = (ov[j].re * ov[j].re + ov[j].im * ov[j].im).sqrt();
+            out[j] = dl + (1.0 - sim.min(1.0));
+        }
+    }
+    let mut cost = vec![0.0; n * n];
+    for i in 0..n {
+        for j in 0..n {
+            cost[j * n + i] = by_column[i * n + j];
+        }
+    }
+    cost
+}
+
 /// A root-locus sweep run one parameter value per [`step`](Self::step), or to the end by
 /// [`finish`](Self::finish) (on every core natively).
 pub struct LocusSweep<F> {
@@ -299,16 +330,8 @@ impl<F: Fn(f64) -> Result<LocusModel, AnalysisError> + Sync> LocusSweep<F> {
             Some((pv, pvec)) => {
                 let scale =
                     (pv.iter().map(|l| modulus(*l)).sum::<f64>() / n.max(1) as f64).max(1e-9);
-                let mut cost = vec![0.0; n * n];
                 let overlap = overlaps(pvec, &eig.vectors);
-                for j in 0..n {
-                    for i in 0..n {
-                        let dl = modulus(eig.values[i] - pv[j]) / scale;
-                        let sim = modulus(overlap[(j, i)]);
-                        cost[j * n + i] = dl + (1.0 - sim.min(1.0));
-                    }
-                }
-                min_cost_assignment(&cost, n)
+                min_cost_assignment(&tracking_costs(pv, &eig.values, &overlap, scale), n)
             }
         };
         let mut slots: Vec<Option<Mode>> = modes.into_iter().map(Some).collect();
