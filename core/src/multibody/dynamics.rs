@@ -608,23 +608,8 @@ fn articulated_body(
     v: &[f64],
     tau: &[f64],
 ) -> Result<(), DynamicsError> {
-    passive_forces(model, data, q, v);
-    for k in 0..model.nv() {
-        data.tau_total[k] = tau[k] + data.tau_passive[k];
-    }
-    let n = model.n_bodies();
-
-    // Pass 1 (velocity-dependent forces): rigid inertias and bias forces p = v ×* I v − f_ext.
-    for i in 1..n {
-        let vi = data.v[i];
-        data.ia[i] = model.inertias6[i];
-        data.pa[i] = if model.massless[i] {
-            // A massless link (a hinge between hinges): v ×* I v is zero.
-            -data.f_ext[i]
-        } else {
-            vi.cross_force(&model.inertias[i].mul_motion(&vi)) - data.f_ext[i]
-        };
-    }
+    // Pass 1: rigid inertias, and the joint and bias forces.
+    joint_and_bias_forces::<true>(model, data, q, v, tau);
 
     // Pass 2 (leaves to root): articulated inertias and bias forces.
     // Deepest bodies first (children before parents), a parent's children by decreasing index.
@@ -721,6 +706,35 @@ fn articulated_body(
     Ok(())
 }
 
+/// The joint forces τ + τ_passive and every body's rigid bias force p = v ×* I v − f_ext (the
+/// velocity-dependent part of pass 1), and with `INERTIAS` every body's rigid inertia as the
+/// start of its articulated inertia.
+#[inline(always)]
+fn joint_and_bias_forces<const INERTIAS: bool>(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+    v: &[f64],
+    tau: &[f64],
+) {
+    passive_forces(model, data, q, v);
+    for k in 0..model.nv() {
+        data.tau_total[k] = tau[k] + data.tau_passive[k];
+    }
+    for i in 1..model.n_bodies() {
+        let vi = data.v[i];
+        if INERTIAS {
+            data.ia[i] = model.inertias6[i];
+        }
+        data.pa[i] = if model.massless[i] {
+            // A massless link (a hinge between hinges): v ×* I v is zero.
+            -data.f_ext[i]
+        } else {
+            vi.cross_force(&model.inertias[i].mul_motion(&vi)) - data.f_ext[i]
+        };
+    }
+}
+
 /// The passes of [`articulated_body`] that depend on the velocities, at the configuration
 /// `data` holds: passive and bias forces, the bias forces' pass from the leaves with the kept
 /// articulated inertias, and the accelerations.
@@ -731,18 +745,7 @@ fn articulated_bias(
     v: &[f64],
     tau: &[f64],
 ) -> Result<(), DynamicsError> {
-    passive_forces(model, data, q, v);
-    for k in 0..model.nv() {
-        data.tau_total[k] = tau[k] + data.tau_passive[k];
-    }
-    for i in 1..model.n_bodies() {
-        let vi = data.v[i];
-        data.pa[i] = if model.massless[i] {
-            -data.f_ext[i]
-        } else {
-            vi.cross_force(&model.inertias[i].mul_motion(&vi)) - data.f_ext[i]
-        };
-    }
+    joint_and_bias_forces::<false>(model, data, q, v, tau);
     for &i in model.by_depth.iter().rev() {
         let p = model.parents[i];
         let vi = model.v_start[i];
