@@ -903,13 +903,13 @@ fn revolute_about_axis<const K: usize>(
     if p == WORLD {
         return Ok(());
     }
-    ia.sub_outer(&u_vec, d_inv);
-    let pa = data.pa[i] + ia.mul_motion(&data.c[i]) + u_vec * (u * d_inv);
+    ia.project_out_axis(k, &u_vec, d_inv);
+    let pa = data.pa[i] + ia.mul_motion_projected(k, &data.c[i]) + u_vec * (u * d_inv);
     // X_up = rot(E_J) xlt(E_T r) rot(E_T): X_upᵀ I X_up turns I by the joint rotation about ±e_k,
     // shifts it by the offset in joint axes (along an axis for a hinge offset), then turns it by
     // the placement's rotation.
     let (c, s) = data.joint_cs[i];
-    ia.rotate_axis(k, c, s);
+    ia.rotate_projected(k, c, s);
     match model.place_shift[i] {
         ShiftKind::None => {}
         ShiftKind::Axis(k2, rho) => ia.shift_axis(k2, rho),

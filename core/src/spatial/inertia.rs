@@ -237,6 +237,122 @@ impl ArticulatedInertia {
         congruence_sym_plane::<I, J, K>(&mut self.lin, c, s);
     }
 
+    /// The projection step of a revolute joint about body axis K, `sub_outer` of U = I^A s for
+    /// s = ±e_K (U = ±[column K of Ī; row K of H], `u`) with `d_inv` = 1 / D, D = Ī_KK: the
+    /// projected inertia has I_red s = 0, so row and column K of Ī and row K of H are set to zero
+    /// rather than computed (they would be rounding noise), and the rest is updated as by
+    /// `sub_outer`. The `*_projected` methods take that zero pattern as given.
+    #[inline(always)]
+    pub fn project_out_axis(&mut self, k: usize, u: &ForceVec, d_inv: f64) {
+        match k {
+            0 => self.project_out_plane::<1, 2, 0>(u, d_inv),
+            1 => self.project_out_plane::<2, 0, 1>(u, d_inv),
+            _ => self.project_out_plane::<0, 1, 2>(u, d_inv),
+        }
+    }
+
+    /// [`ArticulatedInertia::project_out_axis`] with (I, J, K) cyclic.
+    #[inline(always)]
+    fn project_out_plane<const I: usize, const J: usize, const K: usize>(
+        &mut self,
+        u: &ForceVec,
+        d_inv: f64,
+    ) {
+        let ua = u.ang * d_inv;
+        let ul = u.lin * d_inv;
+        let ang = &mut self.ang;
+        let ii = ang[(I, I)] - ua[I] * u.ang[I];
+        let ij = ang[(I, J)] - ua[I] * u.ang[J];
+        let jj = ang[(J, J)] - ua[J] * u.ang[J];
+        *ang = Matrix3::zeros();
+        ang[(I, I)] = ii;
+        ang[(I, J)] = ij;
+        ang[(J, I)] = ij;
+        ang[(J, J)] = jj;
+        for n in 0..3 {
+            self.cross[(I, n)] -= ua[I] * u.lin[n];
+            self.cross[(J, n)] -= ua[J] * u.lin[n];
+            self.cross[(K, n)] = 0.0;
+        }
+        sub_sym_outer(&mut self.lin, &ul, &u.lin);
+    }
+
+    /// I^A v for an inertia projected on axis K ([`ArticulatedInertia::project_out_axis`]):
+    /// [`ArticulatedInertia::mul_motion`] without the products of its zero row and column.
+    #[inline(always)]
+    pub fn mul_motion_projected(&self, k: usize, v: &MotionVec) -> ForceVec {
+        match k {
+            0 => self.mul_motion_plane::<1, 2, 0>(v),
+            1 => self.mul_motion_plane::<2, 0, 1>(v),
+            _ => self.mul_motion_plane::<0, 1, 2>(v),
+        }
+    }
+
+    /// [`ArticulatedInertia::mul_motion_projected`] with (I, J, K) cyclic.
+    #[inline(always)]
+    fn mul_motion_plane<const I: usize, const J: usize, const K: usize>(
+        &self,
+        v: &MotionVec,
+    ) -> ForceVec {
+        let (a, h) = (&self.ang, &self.cross);
+        let hv = |r: usize| h[(r, 0)] * v.lin[0] + h[(r, 1)] * v.lin[1] + h[(r, 2)] * v.lin[2];
+        let mut ang = Vector3::zeros();
+        ang[I] = a[(I, I)] * v.ang[I] + a[(I, J)] * v.ang[J] + hv(I);
+        ang[J] = a[(J, I)] * v.ang[I] + a[(J, J)] * v.ang[J] + hv(J);
+        let htw = Vector3::new(
+            h[(I, 0)] * v.ang[I] + h[(J, 0)] * v.ang[J],
+            h[(I, 1)] * v.ang[I] + h[(J, 1)] * v.ang[J],
+            h[(I, 2)] * v.ang[I] + h[(J, 2)] * v.ang[J],
+        );
+        ForceVec {
+            ang,
+            lin: htw + self.lin * v.lin,
+        }
+    }
+
+    /// [`ArticulatedInertia::rotate_axis`] about the axis K an inertia is projected on
+    /// ([`ArticulatedInertia::project_out_axis`]): the zero row and column stay zero, so only
+    /// the (I, J) block of Ī, rows I and J of H and all of M turn.
+    #[inline(always)]
+    pub fn rotate_projected(&mut self, k: usize, c: f64, s: f64) {
+        match k {
+            0 => self.rotate_projected_plane::<1, 2, 0>(c, s),
+            1 => self.rotate_projected_plane::<2, 0, 1>(c, s),
+            _ => self.rotate_projected_plane::<0, 1, 2>(c, s),
+        }
+    }
+
+    /// [`ArticulatedInertia::rotate_projected`] with (I, J, K) cyclic.
+    #[inline(always)]
+    fn rotate_projected_plane<const I: usize, const J: usize, const K: usize>(
+        &mut self,
+        c: f64,
+        s: f64,
+    ) {
+        let a = &mut self.ang;
+        let (aii, aij, ajj) = (a[(I, I)], a[(I, J)], a[(J, J)]);
+        let (bii, bij) = (c * aii - s * aij, s * aii + c * aij);
+        let (bji, bjj) = (c * aij - s * ajj, s * aij + c * ajj);
+        let ij = c * bij - s * bjj;
+        a[(I, I)] = c * bii - s * bji;
+        a[(I, J)] = ij;
+        a[(J, I)] = ij;
+        a[(J, J)] = s * bij + c * bjj;
+        let h = &mut self.cross;
+        // H E: columns I and J mix, on rows I and J (row K is zero); then Eᵀ (H E): rows I and J.
+        for m in [I, J] {
+            let (hi, hj) = (h[(m, I)], h[(m, J)]);
+            h[(m, I)] = c * hi - s * hj;
+            h[(m, J)] = s * hi + c * hj;
+        }
+        for n in 0..3 {
+            let (bi, bj) = (h[(I, n)], h[(J, n)]);
+            h[(I, n)] = c * bi - s * bj;
+            h[(J, n)] = s * bi + c * bj;
+        }
+        congruence_sym_plane::<I, J, K>(&mut self.lin, c, s);
+    }
+
     /// The same inertia about an origin moved by `r` (m, these coordinates): xlt(r)ᵀ I^A xlt(r),
     /// i.e. Ī' = Ī − H' r× + r× Hᵀ, H' = H + r× M, M' = M.
     #[inline]
@@ -512,6 +628,61 @@ mod tests {
                 let xm = x_matrix(&Transform::translation(r));
                 let direct = xm.transpose() * i.to_matrix6() * xm;
                 assert!((fast.to_matrix6() - direct).norm() < 1e-13 * direct.norm());
+            }
+        }
+    }
+
+    /// The projection on a body axis and the products and rotation that take its zero row and
+    /// column as given, against the general `sub_outer`, `mul_motion` and `rotated`.
+    #[test]
+    fn axis_projection_matches_the_general_projection() {
+        let mut i = RigidInertia::slender_rod(
+            1.3,
+            Vector3::new(0.1, 0.2, -0.05),
+            Vector3::new(2.0, 0.3, -0.1),
+        )
+        .to_articulated();
+        // A general articulated inertia (a projection of a rigid one) with every entry nonzero.
+        i.sub_outer(
+            &ForceVec {
+                ang: Vector3::new(0.2, -0.1, 0.3),
+                lin: Vector3::new(0.05, 0.4, -0.2),
+            },
+            0.7,
+        );
+        let m = MotionVec::from_vector6(&Vector6::new(0.7, -0.3, 1.2, 0.4, 0.9, -0.5));
+        for (k, axis) in [Vector3::x(), Vector3::y(), Vector3::z()]
+            .into_iter()
+            .enumerate()
+        {
+            for sign in [1.0, -1.0] {
+                let s6 = {
+                    let mut s = Vector6::zeros();
+                    s[k] = sign;
+                    s
+                };
+                let u6 = i.to_matrix6() * s6;
+                let u = ForceVec::from_vector6(&u6);
+                let d_inv = 1.0 / s6.dot(&u6);
+                let mut general = i;
+                general.sub_outer(&u, d_inv);
+                let mut fast = i;
+                fast.project_out_axis(k, &u, d_inv);
+                let scale = general.to_matrix6().norm();
+                assert!((fast.to_matrix6() - general.to_matrix6()).norm() < 1e-14 * scale);
+                // I_red s = 0 exactly.
+                assert_eq!(fast.to_matrix6() * s6, Vector6::zeros());
+                let f = fast.mul_motion_projected(k, &m).to_vector6();
+                let expect = general.mul_motion(&m).to_vector6();
+                assert!((f - expect).norm() < 1e-14 * expect.norm());
+                for theta in [0.3, -1.7] {
+                    let e = Transform::rotation_about(axis, theta).rot;
+                    let mut turned = fast;
+                    turned.rotate_projected(k, theta.cos(), theta.sin());
+                    let expect = general.rotated(&e).to_matrix6();
+                    assert!((turned.to_matrix6() - expect).norm() < 1e-14 * expect.norm());
+                    assert_eq!(turned.to_matrix6() * s6, Vector6::zeros());
+                }
             }
         }
     }
