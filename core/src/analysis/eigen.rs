@@ -17,8 +17,10 @@
 //! | v_k | right eigenvector, unit 2-norm, largest component real and positive |
 
 use super::AnalysisError;
-use faer::linalg::solvers::Eigen;
-use nalgebra::{Complex, DMatrix, DVector};
+use faer::Par;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::evd::{self, ComputeEigenvectors};
+use nalgebra::{Complex, DMatrix};
 
 /// A complex number in f64.
 pub type C64 = Complex<f64>;
@@ -66,15 +68,60 @@ pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, AnalysisError> {
 /// Returns [`AnalysisError::NonFiniteMatrix`] for a NaN or infinite entry and
 /// [`AnalysisError::EigenNotConverged`] if the QR iteration stalls.
 pub fn eigen_decomposition(a: &DMatrix<f64>) -> Result<EigenDecomposition, AnalysisError> {
-    let b = checked(a)?;
-    let n = b.nrows();
-    let eig = Eigen::new_from_real(b.as_ref())
-        .map_err(|_| AnalysisError::EigenNotConverged { dim: n })?;
-    let s = eig.S().column_vector();
-    let u = eig.U();
-    let mut values: Vec<C64> = (0..n).map(|k| s[k]).collect();
+    check_square_finite(a)?;
+    let n = a.nrows();
+    // faer's real decomposition on a view of `a` (column-major, like nalgebra's storage), one
+    // thread: the values as real and imaginary parts, a complex pair's vectors as the real and
+    // imaginary parts of the first (LAPACK's layout), turned into complex columns here.
+    let a_view = faer::MatRef::from_column_major_slice(a.as_slice(), n, n);
+    let (mut s_re, mut s_im) = (faer::diag::Diag::zeros(n), faer::diag::Diag::zeros(n));
+    let mut u_real = faer::Mat::<f64>::zeros(n, n);
+    let params = Default::default();
+    let mut scratch = MemBuffer::new(evd::evd_scratch::<f64>(
+        n,
+        ComputeEigenvectors::No,
+        ComputeEigenvectors::Yes,
+        Par::Seq,
+        params,
+    ));
+    evd::evd_real(
+        a_view,
+        s_re.as_mut(),
+        s_im.as_mut(),
+        None,
+        Some(u_real.as_mut()),
+        Par::Seq,
+        MemStack::new(&mut scratch),
+        params,
+    )
+    .map_err(|_| AnalysisError::EigenNotConverged { dim: n })?;
+    let mut values = Vec::with_capacity(n);
+    let mut vectors = DMatrix::<C64>::zeros(n, n);
+    let mut k = 0;
+    while k < n {
+        let (re, im) = (s_re[k], s_im[k]);
+        if im != 0.0 && k + 1 == n {
+            // A complex value needs its conjugate next: not a real Schur form's output.
+            return Err(AnalysisError::EigenNotConverged { dim: n });
+        }
+        if im == 0.0 {
+            values.push(C64::new(re, im));
+            for (r, out) in vectors.column_mut(k).iter_mut().enumerate() {
+                *out = C64::new(u_real[(r, k)], 0.0);
+            }
+            k += 1;
+        } else {
+            values.push(C64::new(re, im));
+            values.push(C64::new(re, -im));
+            for r in 0..n {
+                let (x, y) = (u_real[(r, k)], u_real[(r, k + 1)]);
+                vectors[(r, k)] = C64::new(x, y);
+                vectors[(r, k + 1)] = C64::new(x, -y);
+            }
+            k += 2;
+        }
+    }
     check_values(&values)?;
-    let mut vectors = DMatrix::<C64>::from_fn(n, n, |r, k| u[(r, k)]);
     order_pairs(&mut values, |i, j| vectors.swap_columns(i, j));
     for k in 0..n {
         normalize_phase(&mut vectors.column_mut(k));
@@ -82,8 +129,9 @@ pub fn eigen_decomposition(a: &DMatrix<f64>) -> Result<EigenDecomposition, Analy
     // The second of a complex pair is exactly the conjugate of the first.
     for k in 1..n {
         if values[k].im < 0.0 && values[k] == values[k - 1].conj() {
-            let prev: DVector<C64> = vectors.column(k - 1).map(|c| c.conj());
-            vectors.set_column(k, &prev);
+            for r in 0..n {
+                vectors[(r, k)] = vectors[(r, k - 1)].conj();
+            }
         }
     }
     if vectors
@@ -95,8 +143,8 @@ pub fn eigen_decomposition(a: &DMatrix<f64>) -> Result<EigenDecomposition, Analy
     Ok(EigenDecomposition { values, vectors })
 }
 
-/// Checks that `a` is square and finite and returns it as a faer matrix.
-fn checked(a: &DMatrix<f64>) -> Result<faer::Mat<f64>, AnalysisError> {
+/// Checks that `a` is square and finite.
+fn check_square_finite(a: &DMatrix<f64>) -> Result<(), AnalysisError> {
     let n = a.nrows();
     if a.ncols() != n {
         return Err(AnalysisError::DimensionMismatch {
@@ -105,7 +153,13 @@ fn checked(a: &DMatrix<f64>) -> Result<faer::Mat<f64>, AnalysisError> {
             got: a.ncols(),
         });
     }
-    check_finite("A", a)?;
+    check_finite("A", a)
+}
+
+/// Checks that `a` is square and finite and returns it as a faer matrix.
+fn checked(a: &DMatrix<f64>) -> Result<faer::Mat<f64>, AnalysisError> {
+    check_square_finite(a)?;
+    let n = a.nrows();
     Ok(faer::Mat::from_fn(n, n, |r, c| a[(r, c)]))
 }
 
