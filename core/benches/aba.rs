@@ -1,5 +1,6 @@
-//! Forward dynamics (ABA) and one RK4 step on a 24-DOF helicopter-like tree: free fuselage,
-//! main hub, 4 blades × (flap, lag, feather), tail hub, 2 tail blades × (flap, feather).
+//! Forward dynamics (ABA; with the world transforms, as `mj_forward`, and without them, as an
+//! integrator's stages run it) and one RK4 step on a 24-DOF helicopter-like tree: free
+//! fuselage, main hub, 4 blades × (flap, lag, feather), tail hub, 2 tail blades × (flap, feather).
 //! Target: one RK4 step (4 ABA calls) under 8 µs natively.
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -7,7 +8,7 @@ use nalgebra::{Matrix3, Vector3};
 use rotorlab::integrate::{Rk4, System};
 use rotorlab::multibody::{
     BodyId, BodySpec, JointParams, JointType, Model, ModelBuilder, MultibodySystem, WORLD,
-    forward_dynamics, forward_kinematics,
+    forward_dynamics, forward_dynamics_local, forward_kinematics,
 };
 use rotorlab::spatial::{RigidInertia, Transform};
 use std::hint::black_box;
@@ -182,6 +183,18 @@ fn bench(c: &mut Criterion) {
     c.bench_function("forward_dynamics 24 dof", |b| {
         b.iter(|| {
             forward_dynamics(
+                black_box(&model),
+                &mut data,
+                black_box(&q),
+                black_box(&v),
+                black_box(&tau),
+            )
+            .expect("regular state")
+        })
+    });
+    c.bench_function("forward_dynamics_local 24 dof", |b| {
+        b.iter(|| {
+            forward_dynamics_local(
                 black_box(&model),
                 &mut data,
                 black_box(&q),

@@ -48,13 +48,18 @@ pub struct Data {
     pub(crate) gravity: Vector3<f64>,
     /// `joint_cs[i]`: (cos, ±sin) of a revolute joint about ±e_k, from the kinematics.
     pub(crate) joint_cs: Vec<(f64, f64)>,
-    /// The configuration q (nq) whose position passes (`x_up`, `x_world`, `joint_cs`) and
+    /// The configuration q (nq) whose position passes (`x_up` where the dynamics use it,
+    /// `joint_cs`) and
     /// articulated inertias (`ia` as pass 2 leaves it, `u_vec`, `d_inv`, `chol`) this workspace
     /// holds, when `configured` is set.
     pub(crate) configured_q: Vec<f64>,
     /// Whether the last forward dynamics succeeded at `configured_q` with nothing since that
     /// overwrote its position passes (a later `forward_kinematics` clears it).
     pub(crate) configured: bool,
+    /// Whether `x_world` (and `x_up` of the hinges about a body axis, which the dynamics take
+    /// factor by factor) belong to the last kinematics: false after the joint-local kinematics of
+    /// [`super::forward_dynamics_local`], true after [`super::forward_kinematics`].
+    pub(crate) world_valid: bool,
 }
 
 impl Data {
@@ -84,7 +89,19 @@ impl Data {
             joint_cs: vec![(1.0, 0.0); n],
             configured_q: vec![0.0; model.nq()],
             configured: false,
+            world_valid: true,
         }
+    }
+
+    /// The world → body transform of body `id`, checked in debug builds to be the last
+    /// kinematics' (not left from before a [`super::forward_dynamics_local`]).
+    #[inline]
+    pub(crate) fn world(&self, id: BodyId) -> &Transform {
+        debug_assert!(
+            self.world_valid,
+            "world transforms read after forward_dynamics_local: run forward_kinematics first"
+        );
+        &self.x_world[id]
     }
 
     /// Whether this workspace holds the position passes and articulated inertias of its model
@@ -111,14 +128,15 @@ impl Data {
         point_body: Vector3<f64>,
         force_world: Vector3<f64>,
     ) {
-        let f = self.x_world[body].rot * force_world;
+        let f = self.world(body).rot * force_world;
         self.f_ext[body] += ForceVec::from_force_at_point(f, point_body);
     }
 
     /// Adds a pure torque `torque_world` (N·m, world axes) to body `body`. Uses the orientation of
     /// the last `forward_kinematics`.
     pub fn add_world_torque(&mut self, body: BodyId, torque_world: Vector3<f64>) {
-        self.f_ext[body].ang += self.x_world[body].rot * torque_world;
+        let torque = self.world(body).rot * torque_world;
+        self.f_ext[body].ang += torque;
     }
 
     /// Adds a force `force_body` (N, body axes) acting at `point_body` (m, body frame).
@@ -138,17 +156,17 @@ impl Data {
 
     /// Position of body `id`'s origin, m, world frame (after `forward_kinematics`).
     pub fn body_position(&self, id: BodyId) -> Vector3<f64> {
-        self.x_world[id].trans
+        self.world(id).trans
     }
 
     /// Rotation body → world of body `id` (columns: body axes in world coordinates).
     pub fn body_rotation(&self, id: BodyId) -> Matrix3<f64> {
-        self.x_world[id].rot.transpose()
+        self.world(id).rot.transpose()
     }
 
     /// The transform world → body `id`.
     pub fn body_transform(&self, id: BodyId) -> &Transform {
-        &self.x_world[id]
+        self.world(id)
     }
 
     /// Spatial velocity of body `id` in its own frame ([ω; v_O], rad/s and m/s).
@@ -158,12 +176,12 @@ impl Data {
 
     /// Position of the body-frame point `p_body` (m) of body `id`, m, world frame.
     pub fn point_position(&self, id: BodyId, p_body: Vector3<f64>) -> Vector3<f64> {
-        self.x_world[id].inv_apply_point(&p_body)
+        self.world(id).inv_apply_point(&p_body)
     }
 
     /// Velocity of the body-fixed point `p_body` (m) of body `id`, m/s, world frame.
     pub fn point_velocity(&self, id: BodyId, p_body: Vector3<f64>) -> Vector3<f64> {
-        self.x_world[id]
+        self.world(id)
             .rot
             .tr_mul(&self.v[id].point_velocity(&p_body))
     }
@@ -174,20 +192,20 @@ impl Data {
         let v = &self.v[id];
         let a_ang = self.a[id].ang;
         // Remove the fictitious base acceleration −g that ABA carries in `a`.
-        let a_lin = self.a[id].lin + self.x_world[id].rot * self.gravity;
+        let a_lin = self.a[id].lin + self.world(id).rot * self.gravity;
         let vp = v.point_velocity(&p_body);
         let acc = a_lin + a_ang.cross(&p_body) + v.ang.cross(&vp);
-        self.x_world[id].rot.tr_mul(&acc)
+        self.world(id).rot.tr_mul(&acc)
     }
 
     /// Angular velocity of body `id`, rad/s, world frame.
     pub fn body_angular_velocity(&self, id: BodyId) -> Vector3<f64> {
-        self.x_world[id].rot.tr_mul(&self.v[id].ang)
+        self.world(id).rot.tr_mul(&self.v[id].ang)
     }
 
     /// Angular acceleration of body `id`, rad/s², world frame (after `forward_dynamics`).
     pub fn body_angular_acceleration(&self, id: BodyId) -> Vector3<f64> {
-        self.x_world[id].rot.tr_mul(&self.a[id].ang)
+        self.world(id).rot.tr_mul(&self.a[id].ang)
     }
 
     /// Joint reaction wrench of body `id`'s joint after `joint_reactions`: the load the parent
@@ -199,7 +217,7 @@ impl Data {
 
     /// The reaction of body `id`'s joint in world axes, moment about the body origin (N·m, N).
     pub fn reaction_world(&self, id: BodyId) -> ForceVec {
-        let e = &self.x_world[id].rot;
+        let e = &self.world(id).rot;
         ForceVec {
             ang: e.tr_mul(&self.f[id].ang),
             lin: e.tr_mul(&self.f[id].lin),

@@ -274,24 +274,35 @@ impl<'a> UpRotation<'a> {
 /// Position and velocity stages: x_up, world transforms, body velocities v, velocity-product
 /// accelerations c and body-axis gravity. `q`: nq entries, `v`: nv entries (panics on other lengths).
 pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) {
+    kinematics::<true>(model, data, q, v);
+}
+
+/// The kinematics, with the world transforms (`WORLD`) or only what the dynamics use: a
+/// hinge's (cos, ±sin), the other joints' body-to-parent transforms, body velocities and
+/// velocity-product accelerations.
+#[inline(always)]
+fn kinematics<const WORLD_TOO: bool>(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) {
     data.configured = false;
+    data.world_valid = WORLD_TOO;
     for &i in &model.by_depth {
         if let (Kind::Revolute(_), Some((k, sign))) = (model.kinds[i], model.axis_index[i]) {
             match k {
-                0 => revolute_kinematics::<0>(model, data, q, v, i, sign),
-                1 => revolute_kinematics::<1>(model, data, q, v, i, sign),
-                _ => revolute_kinematics::<2>(model, data, q, v, i, sign),
+                0 => revolute_kinematics::<0, WORLD_TOO>(model, data, q, v, i, sign),
+                1 => revolute_kinematics::<1, WORLD_TOO>(model, data, q, v, i, sign),
+                _ => revolute_kinematics::<2, WORLD_TOO>(model, data, q, v, i, sign),
             }
             continue;
         }
         let p = model.parents[i];
         let (xj, vj) = joint_motion(model.kinds[i], q, v, model.q_start[i], model.v_start[i]);
         let x_up = xj * model.placements[i];
-        let x_world = if p == WORLD {
-            x_up
-        } else {
-            x_up * data.x_world[p]
-        };
+        if WORLD_TOO {
+            data.x_world[i] = if p == WORLD {
+                x_up
+            } else {
+                x_up * data.x_world[p]
+            };
+        }
         let vi = if p == WORLD {
             vj
         } else {
@@ -300,20 +311,41 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) 
         data.c[i] = vi.cross_motion(&vj);
         data.v[i] = vi;
         data.x_up[i] = x_up;
-        data.x_world[i] = x_world;
     }
 }
 
+/// [`forward_dynamics`] without the world transforms, for an integrator's stages, whose sensors
+/// nobody reads: the same accelerations bit for bit, with `data`'s world transforms (and the
+/// body-to-parent transforms of hinges about a body axis, which the passes take factor by
+/// factor) left from before; the sensor read-outs and [`super::joint_reactions`] need a
+/// [`forward_kinematics`] (or [`forward_dynamics`]) first, which debug builds check.
+pub fn forward_dynamics_local(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+    v: &[f64],
+    tau: &[f64],
+) -> Result<(), DynamicsError> {
+    check_inputs(model, data, q, v, tau)?;
+    kinematics::<false>(model, data, q, v);
+    articulated_body(model, data, q, v, tau)
+}
+
 /// [`forward_kinematics`] where `data` holds the configuration `q` already
-/// ([`Data::holds_configuration`]): only the velocity stage runs again (body velocities v and
+/// ([`Data::holds_configuration`], with its world transforms): only the velocity stage runs again (body velocities v and
 /// velocity-product accelerations c from the kept transforms), with the same values as the full
 /// stage; otherwise the full [`forward_kinematics`]. A following
 /// [`forward_dynamics_from_kinematics`] then runs only the velocity passes of the dynamics.
 pub fn kinematics_at_held_configuration(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) {
-    if !data.holds_configuration(q) {
+    if data.holds_configuration(q) && data.world_valid {
+        velocity_kinematics(model, data, v);
+    } else {
         forward_kinematics(model, data, q, v);
-        return;
     }
+}
+
+/// The velocity stage alone, from the transforms `data` holds.
+fn velocity_kinematics(model: &Model, data: &mut Data, v: &[f64]) {
     for &i in &model.by_depth {
         if let (Kind::Revolute(_), Some((k, sign))) = (model.kinds[i], model.axis_index[i]) {
             match k {
@@ -369,7 +401,7 @@ fn revolute_velocity<const K: usize>(
 /// [`forward_kinematics`] of one revolute body about ±e_k of its joint frame: E_J mixes two rows
 /// of the placement's rotation, v_J = ±q̇ e_k, and X_up's rotation is applied factor by factor.
 #[inline(always)]
-fn revolute_kinematics<const K: usize>(
+fn revolute_kinematics<const K: usize, const WORLD_TOO: bool>(
     model: &Model,
     data: &mut Data,
     q: &[f64],
@@ -377,63 +409,44 @@ fn revolute_kinematics<const K: usize>(
     i: usize,
     sign: f64,
 ) {
-    let k = K;
     let p = model.parents[i];
     let (sn, c) = crate::trig::sin_cos(q[model.q_start[i]]);
     let s = sign * sn;
     data.joint_cs[i] = (c, s);
-    let place = &model.placements[i];
-    let rot = rotate_rows_about(&place.rot, k, c, s);
-    let w = sign * v[model.v_start[i]];
-    let (x_world, vi) = if p == WORLD {
-        let mut ang = Vector3::zeros();
-        ang[k] = w;
-        (
+    if WORLD_TOO {
+        let place = &model.placements[i];
+        let rot = rotate_rows_about(&place.rot, K, c, s);
+        data.x_world[i] = if p == WORLD {
             Transform {
                 rot,
                 trans: place.trans,
-            },
-            MotionVec {
-                ang,
-                lin: Vector3::zeros(),
-            },
-        )
-    } else {
-        let xw_p = &data.x_world[p];
-        // E_up E_world(p) = E_J (E_T E_world(p)): each factor about a coordinate axis mixes two rows.
-        let world_rot = match model.place_rot[i] {
-            RotKind::Identity => rotate_rows_about(&xw_p.rot, k, c, s),
-            RotKind::Axis(k2, c2, s2) => {
-                rotate_rows_about(&rotate_rows_about(&xw_p.rot, k2, c2, s2), k, c, s)
             }
-            RotKind::General => rotate_rows_about(&(place.rot * xw_p.rot), k, c, s),
-        };
-        let world_trans = match model.place_shift[i] {
-            ShiftKind::None => xw_p.trans,
-            _ => xw_p.trans + xw_p.rot.tr_mul(&place.trans),
-        };
-        let up = UpRotation::new(model, i, k, (c, s));
-        let mut vi = up.apply_motion(&place.trans, model.place_shift[i], &data.v[p]);
-        vi.ang[k] += w;
-        (
+        } else {
+            let xw_p = &data.x_world[p];
+            // E_up E_world(p) = E_J (E_T E_world(p)): each factor about a coordinate axis mixes
+            // two rows.
+            let world_rot = match model.place_rot[i] {
+                RotKind::Identity => rotate_rows_about(&xw_p.rot, K, c, s),
+                RotKind::Axis(k2, c2, s2) => {
+                    rotate_rows_about(&rotate_rows_about(&xw_p.rot, k2, c2, s2), K, c, s)
+                }
+                RotKind::General => rotate_rows_about(&(place.rot * xw_p.rot), K, c, s),
+            };
+            let world_trans = match model.place_shift[i] {
+                ShiftKind::None => xw_p.trans,
+                _ => xw_p.trans + xw_p.rot.tr_mul(&place.trans),
+            };
             Transform {
                 rot: world_rot,
                 trans: world_trans,
-            },
-            vi,
-        )
-    };
-    // c = v_i ×m v_J with v_J = [w e_k; 0].
-    data.c[i] = MotionVec {
-        ang: cross_axis(&vi.ang, k, w),
-        lin: cross_axis(&vi.lin, k, w),
-    };
-    data.v[i] = vi;
-    data.x_up[i] = Transform {
-        rot,
-        trans: place.trans,
-    };
-    data.x_world[i] = x_world;
+            }
+        };
+        data.x_up[i] = Transform {
+            rot,
+            trans: place.trans,
+        };
+    }
+    revolute_velocity::<K>(model, data, v, i, sign);
 }
 
 /// The passive generalized force of one 1-DOF joint at (q, q̇), N·m or N (see [`super::JointParams`]).
@@ -557,9 +570,10 @@ pub fn forward_dynamics_from_kinematics(
 /// this q): the transforms and articulated inertias are kept and only the velocities, the
 /// passive and bias forces and the accelerations are computed again at (q, v, τ, f_ext), about a
 /// third of the work. For a Jacobian's columns that move only velocities or controller states.
-/// Otherwise the full [`forward_dynamics`]. The accelerations are `forward_dynamics`'s up to
-/// rounding: a revolute joint about a body axis passes its bias force to its parent by another
-/// association of the same products, Xᵀ (p + U u / D) + (Xᵀ I_red X)(X⁻¹ c).
+/// Otherwise all of [`forward_dynamics_local`]. Either way the world transforms are not
+/// updated. The accelerations are `forward_dynamics`'s up to rounding: a revolute joint about a
+/// body axis passes its bias force to its parent by another association of the same products,
+/// Xᵀ (p + U u / D) + (Xᵀ I_red X)(X⁻¹ c).
 pub fn forward_dynamics_at_held_configuration(
     model: &Model,
     data: &mut Data,
@@ -568,10 +582,11 @@ pub fn forward_dynamics_at_held_configuration(
     tau: &[f64],
 ) -> Result<(), DynamicsError> {
     check_inputs(model, data, q, v, tau)?;
-    kinematics_at_held_configuration(model, data, q, v);
-    if data.configured {
+    if data.holds_configuration(q) {
+        velocity_kinematics(model, data, v);
         articulated_bias(model, data, q, v, tau)
     } else {
+        kinematics::<false>(model, data, q, v);
         articulated_body(model, data, q, v, tau)
     }
 }

@@ -47,7 +47,7 @@ pub fn total_momentum(model: &Model, data: &Data) -> (Vector3<f64>, Vector3<f64>
     let mut ang = Vector3::zeros();
     for i in 1..model.n_bodies() {
         let h = model.inertias[i].mul_motion(&data.v[i]);
-        let hw = data.x_world[i].inv_apply_force(&h);
+        let hw = data.world(i).inv_apply_force(&h);
         lin += hw.lin;
         ang += hw.ang;
     }

@@ -41,8 +41,8 @@ mod system;
 pub use self::data::Data;
 pub use self::dynamics::{
     DynamicsError, SINGULAR_PIVOT, forward_dynamics, forward_dynamics_at_held_configuration,
-    forward_dynamics_from_kinematics, forward_kinematics, kinematics_at_held_configuration,
-    passive_forces,
+    forward_dynamics_from_kinematics, forward_dynamics_local, forward_kinematics,
+    kinematics_at_held_configuration, passive_forces,
 };
 pub use self::energy::{center_of_mass, kinetic_energy, potential_energy, total_momentum};
 pub use self::model::{

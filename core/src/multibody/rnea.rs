@@ -52,6 +52,11 @@ fn backward_forces(model: &Model, data: &mut Data) {
 /// [`Data::reaction`]. The component along each joint's axis equals the joint's total generalized
 /// force (actuator plus passive).
 pub fn joint_reactions(model: &Model, data: &mut Data) {
+    debug_assert!(
+        data.world_valid,
+        "joint reactions need the body-to-parent transforms of forward_kinematics or \
+         forward_dynamics, not forward_dynamics_local's"
+    );
     backward_forces(model, data);
 }
 

@@ -1,7 +1,7 @@
 //! The multibody tree as an integrable [`System`] with x = [q; v].
 
 use super::data::Data;
-use super::dynamics::forward_dynamics;
+use super::dynamics::forward_dynamics_local;
 use super::model::{Kind, Model};
 use crate::integrate::{System, SystemError};
 
@@ -15,7 +15,9 @@ use crate::integrate::{System, SystemError};
 pub struct MultibodySystem {
     /// The body tree.
     pub model: Model,
-    /// Its workspace (set `data.f_ext` for external loads; they persist across steps).
+    /// Its workspace (set `data.f_ext` for external loads; they persist across steps). The
+    /// derivatives run [`super::forward_dynamics_local`]: run [`super::forward_kinematics`]
+    /// before reading positions or world-frame sensors from it.
     pub data: Data,
     /// Actuator generalized forces (nv), N·m or N, held constant by the integrator.
     pub tau: Vec<f64>,
@@ -56,7 +58,7 @@ impl System for MultibodySystem {
     fn derivative(&mut self, _t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<(), SystemError> {
         let nq = self.model.nq();
         let (q, v) = x.split_at(nq);
-        forward_dynamics(&self.model, &mut self.data, q, v, &self.tau)
+        forward_dynamics_local(&self.model, &mut self.data, q, v, &self.tau)
             .map_err(|e| SystemError(e.to_string()))?;
         let (dq, dv) = dxdt.split_at_mut(nq);
         self.model.configuration_rate(q, v, dq);
@@ -99,7 +101,7 @@ impl System for MultibodySystem {
     ) -> Result<(), SystemError> {
         let (nq, nv) = (self.model.nq(), self.model.nv());
         let (q, v) = x.split_at(nq);
-        forward_dynamics(&self.model, &mut self.data, q, v, &self.tau)
+        forward_dynamics_local(&self.model, &mut self.data, q, v, &self.tau)
             .map_err(|e| SystemError(e.to_string()))?;
         // With the retraction of `integrate_configuration`, d/dt (q(t) ⊖ q(t0)) at t0 is v itself.
         out[..nv].copy_from_slice(v);

@@ -2,7 +2,7 @@
 
 use super::build::RotorLayout;
 use super::labels::{BodyKind, BodyPose};
-use super::system::{Helicopter, Reuse, euler_zyx};
+use super::system::{Evaluation, Helicopter, euler_zyx};
 use crate::integrate::SystemError;
 use crate::multibody::{forward_kinematics, joint_reactions};
 use nalgebra::Vector3;
@@ -141,7 +141,7 @@ impl Helicopter {
         out: &mut [f64],
         dxdt: &mut [f64],
     ) -> Result<(), SystemError> {
-        self.evaluate_unguarded(t, x, dxdt, false, Reuse::Nothing)?;
+        self.evaluate_unguarded(t, x, dxdt, false, Evaluation::Sensors)?;
         joint_reactions(&self.model, &mut self.data);
         let mut sink = Sink::Values(out, 0);
         self.write_channels(t, x, &mut sink);

@@ -8,8 +8,8 @@ use crate::control::{Pid, PidState};
 use crate::integrate::{System, SystemError};
 use crate::multibody::{
     Data, DynamicsError, Model, forward_dynamics, forward_dynamics_at_held_configuration,
-    forward_dynamics_from_kinematics, forward_kinematics, kinematics_at_held_configuration,
-    total_momentum,
+    forward_dynamics_from_kinematics, forward_dynamics_local, forward_kinematics,
+    kinematics_at_held_configuration, total_momentum,
 };
 use crate::scenario::{
     GearAxis, HelicopterParams, HoldAxis, Mount, Scenario, ScenarioError, SpeedMode,
@@ -474,7 +474,7 @@ impl Helicopter {
         tangent: bool,
     ) -> Result<(), SystemError> {
         self.check_hinge_range(&x[..self.model.nq()])?;
-        self.evaluate_unguarded(t, x, dx, tangent, Reuse::Nothing)
+        self.evaluate_unguarded(t, x, dx, tangent, Evaluation::Stage)
     }
 
     /// [`Helicopter::evaluate`] without the lag guard: the sensors of a state the integrator
@@ -485,7 +485,7 @@ impl Helicopter {
         x: &[f64],
         dx: &mut [f64],
         tangent: bool,
-        reuse: Reuse,
+        purpose: Evaluation,
     ) -> Result<(), SystemError> {
         let (nq, nv) = (self.model.nq(), self.model.nv());
         let (q, rest) = x.split_at(nq);
@@ -542,9 +542,9 @@ impl Helicopter {
         // Aerodynamics needs the body velocities first; the dynamics then reuse the kinematics.
         let aero =
             layout.main.aero.is_some() || layout.tail.as_ref().is_some_and(|t| t.aero.is_some());
-        let held = reuse == Reuse::Configuration;
+        let column = purpose == Evaluation::Column;
         if aero {
-            if held {
+            if column {
                 kinematics_at_held_configuration(model, data, q, v);
             } else {
                 forward_kinematics(model, data, q, v);
@@ -637,12 +637,13 @@ impl Helicopter {
             data.add_body_wrench(layout.support, ForceVec::new(Vector3::zeros(), f_in));
         }
 
-        let result = if aero {
-            forward_dynamics_from_kinematics(model, data, q, v, tau)
-        } else if held {
-            forward_dynamics_at_held_configuration(model, data, q, v, tau)
-        } else {
-            forward_dynamics(model, data, q, v, tau)
+        let result = match (aero, purpose) {
+            (true, _) => forward_dynamics_from_kinematics(model, data, q, v, tau),
+            (false, Evaluation::Stage) => forward_dynamics_local(model, data, q, v, tau),
+            (false, Evaluation::Sensors) => forward_dynamics(model, data, q, v, tau),
+            (false, Evaluation::Column) => {
+                forward_dynamics_at_held_configuration(model, data, q, v, tau)
+            }
         };
         if let Err(e) = result {
             return Err(self.dynamics_error(e));
@@ -709,15 +710,19 @@ fn droop_stops(r: &RotorLayout, omega: f64, q: &[f64], v: &[f64], tau: &mut [f64
     }
 }
 
-/// What an evaluation may keep from the previous one.
+/// What an evaluation is for, which decides what of the multibody work it does.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Reuse {
-    /// Nothing: every pass from the state (the integrators' and the sensors' evaluations).
-    Nothing,
-    /// The multibody work that depends on the configuration alone, when the configuration is
-    /// bit for bit the previous evaluation's (see
+pub(crate) enum Evaluation {
+    /// An integrator's stage: in vacuum the dynamics without the world transforms
+    /// ([`forward_dynamics_local`]: nobody reads the sensors of a stage); in air the
+    /// aerodynamics needs them.
+    Stage,
+    /// The sensors read the workspace after it: every pass, world transforms included.
+    Sensors,
+    /// A Jacobian's column: the multibody work that depends on the configuration alone is kept
+    /// when the configuration is bit for bit the previous evaluation's (see
     /// [`forward_dynamics_at_held_configuration`]).
-    Configuration,
+    Column,
 }
 
 impl System for Helicopter {
@@ -776,7 +781,7 @@ impl System for Helicopter {
         out: &mut [f64],
     ) -> Result<(), SystemError> {
         self.check_hinge_range(&x[..self.model.nq()])?;
-        self.evaluate_unguarded(t, x, out, true, Reuse::Configuration)
+        self.evaluate_unguarded(t, x, out, true, Evaluation::Column)
     }
 
     fn state_name(&self, i: usize) -> String {

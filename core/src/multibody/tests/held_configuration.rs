@@ -1,5 +1,6 @@
-//! Forward dynamics at a held configuration (only the velocity passes again) against the full
-//! forward dynamics at the same state, on trees that reach every joint path.
+//! Forward dynamics at a held configuration (only the velocity passes again) and without the
+//! world transforms, against the full forward dynamics at the same state, on trees that reach
+//! every joint path.
 
 use super::common::*;
 use super::cross_check::hinge_cases_tree;
@@ -115,6 +116,12 @@ fn check_tree(model: &Model) {
         set_loads(model, &mut data, &v0);
         forward_dynamics(model, &mut data, &q, &v0, &tau0).unwrap();
         assert!(data.holds_configuration(&q));
+        // Without the world transforms: the same accelerations bit for bit.
+        let mut local = model.make_data();
+        set_loads(model, &mut local, &v0);
+        forward_dynamics_local(model, &mut local, &q, &v0, &tau0).unwrap();
+        assert_eq!(local.qdd, data.qdd);
+        assert!(local.holds_configuration(&q));
         let mut q_other = q.clone();
         q_other[q.len() - 1] += 1e-12;
         assert!(!data.holds_configuration(&q_other), "one entry moved");
@@ -185,4 +192,17 @@ fn velocity_passes_at_a_held_configuration_match_the_full_dynamics_on_every_join
     check_tree(&mixed_chain());
     check_tree(&hinge_cases_tree());
     check_tree(&helicopter_tree());
+}
+
+/// A sensor read after the dynamics without the world transforms is caught (debug builds): the
+/// positions there are an earlier state's.
+#[cfg(debug_assertions)]
+#[test]
+#[should_panic(expected = "world transforms read after forward_dynamics_local")]
+fn positions_after_the_local_dynamics_are_refused() {
+    let model = helicopter_tree();
+    let (q, v) = sample_state(&model, 4);
+    let mut data = model.make_data();
+    forward_dynamics_local(&model, &mut data, &q, &v, &vec![0.0; model.nv()]).unwrap();
+    let _ = data.body_position(model.n_bodies() - 1);
 }

@@ -153,14 +153,14 @@ fn energy_is_conserved_and_bob_acceleration_matches_circular_motion() {
         kinetic_energy(&s.model, &s.data) + potential_energy(&s.model, &s.data, &x[..1])
     };
     let mut x = vec![2.0, 0.0];
-    let mut dx = vec![0.0; 2];
-    sys.derivative(0.0, &x, &mut dx).unwrap();
+    // The integrator's derivatives leave the world transforms alone: the kinematics first.
+    forward_kinematics(&sys.model, &mut sys.data, &x[..1], &x[1..]);
     let e0 = energy(&sys, &x);
     assert!((e0 - (-m * G * l * 2.0_f64.cos())).abs() < 1e-12);
     let mut rk = Rk4::new(2);
     for k in 0..5000 {
         rk.step(&mut sys, k as f64 * 1e-3, &mut x, 1e-3).unwrap();
     }
-    sys.derivative(5.0, &x, &mut dx).unwrap();
+    forward_kinematics(&sys.model, &mut sys.data, &x[..1], &x[1..]);
     assert!(((energy(&sys, &x) - e0) / e0).abs() < 1e-8);
 }
