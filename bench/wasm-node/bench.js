@@ -52,6 +52,7 @@ time('spinup_44.4s_rk4', 1, 1, () => w.spinup_steps(steps));
 time('linearize+eigen', LINEARIZE_BATCH, 1, () => w.linearize_once());
 time('eigen_only', LINEARIZE_BATCH, 1, () => w.eigen_once());
 time('locus_200', 1, 1, () => w.locus(LOCUS_POINTS));
+time('locus_200_58_states', 1, 1, () => w.locus_full(LOCUS_POINTS));
 const stream = new w.StreamBench();
 time('stream_column', 1, STREAM_BATCH, () => stream.columns(STREAM_BATCH));
 // One column per call, each call timed alone: the JS↔wasm call overhead included, and the

@@ -11,6 +11,9 @@
 //! - `eigen_once()`: the eigen-decomposition of that A alone (a diagnostic split).
 //! - `locus(points)`: a root locus over Ω = 10 … 44.4 rad/s in the rotating frame (scenario
 //!   rebuilt, linearized, decomposed, labeled and branch-tracked per point).
+//! - `locus_full(points)`: the same locus of the fully articulated variant (flap, lag and
+//!   feather hinges on every main blade, the tail rotor on: 58 states), the locus
+//!   target.
 //! - `StreamBench::columns(n)`: n streaming spectrogram column updates, each 10 samples pushed
 //!   into a 1024-sample Hann `StreamingSpectrogram` at hop 10.
 
@@ -106,10 +109,42 @@ pub fn eigen_once_native() -> Result<f64, String> {
     Ok(eig.values.iter().map(|l| l.re).sum::<f64>() + lm.n_states() as f64)
 }
 
+/// The fully articulated variant of the preset at full speed (the core's `analysis` bench's
+/// 58-state model: pitch-link stiffness 1e5 N·m/rad, lag damper 2000 N·m·s/rad), parsed once.
+fn seed_full_articulated() -> Result<&'static Scenario, String> {
+    static FULL: OnceLock<Result<Scenario, String>> = OnceLock::new();
+    FULL.get_or_init(|| {
+        let mut s = seed_at_full_speed()?.clone();
+        for (k, v) in [
+            ("rotor.flap.mode", "free"),
+            ("rotor.lag.mode", "free"),
+            ("rotor.feather.mode", "free"),
+            ("rotor.feather.stiffness", "1e5"),
+            ("rotor.lag.damping", "2000"),
+            ("tail_rotor.enabled", "true"),
+        ] {
+            s.set(k, v).map_err(|e| format!("{k}: {e}"))?;
+        }
+        Ok(s)
+    })
+    .as_ref()
+    .map_err(Clone::clone)
+}
+
 /// A root locus of `points` values of Ω from 10 to 44.4 rad/s (rotating frame, initial
 /// state), on one thread; returns the sum over all points of the eigenvalues' real parts (a
 /// checksum).
 pub fn locus_native(points: usize) -> Result<f64, String> {
+    locus_of(seed_at_full_speed()?, points)
+}
+
+/// [`locus_native`] of the fully articulated 58-state variant.
+pub fn locus_full_native(points: usize) -> Result<f64, String> {
+    locus_of(seed_full_articulated()?, points)
+}
+
+/// The root locus of `scenario` over `points` values of Ω on one thread; a checksum.
+fn locus_of(scenario: &Scenario, points: usize) -> Result<f64, String> {
     let spec = SweepSpec {
         param: OMEGA_KEY.into(),
         from: 10.0,
@@ -118,7 +153,7 @@ pub fn locus_native(points: usize) -> Result<f64, String> {
         spacing: Spacing::Linear,
     };
     let mut sweep = scenario_locus(
-        seed_at_full_speed()?,
+        scenario,
         spec,
         OperatingPoint::Initial,
         Frame::Rotating,
@@ -237,4 +272,10 @@ pub fn linearize_once() -> Result<f64, JsError> {
 #[wasm_bindgen]
 pub fn locus(points: usize) -> Result<f64, JsError> {
     locus_native(points).map_err(|e| JsError::new(&e))
+}
+
+/// The same root locus of the fully articulated 58-state variant; a checksum.
+#[wasm_bindgen]
+pub fn locus_full(points: usize) -> Result<f64, JsError> {
+    locus_full_native(points).map_err(|e| JsError::new(&e))
 }

@@ -7,8 +7,8 @@
 //! prints too, so `run.sh` can join the two.
 
 use rotorlab_wasm_bench::{
-    StreamBench, eigen_once_native, linearize_once_native, locus_native, spinup_full_steps_native,
-    spinup_steps_native,
+    StreamBench, eigen_once_native, linearize_once_native, locus_full_native, locus_native,
+    spinup_full_steps_native, spinup_steps_native,
 };
 use std::hint::black_box;
 use std::process::ExitCode;
@@ -71,6 +71,9 @@ fn run(reps: usize) -> Result<(), String> {
     )?;
     time("eigen_only", reps, LINEARIZE_BATCH, 1, eigen_once_native)?;
     time("locus_200", reps, 1, 1, || locus_native(LOCUS_POINTS))?;
+    time("locus_200_58_states", reps, 1, 1, || {
+        locus_full_native(LOCUS_POINTS)
+    })?;
     let mut stream = StreamBench::new_native()?;
     // One call pushes STREAM_BATCH × 10 samples; the time is per column.
     time("stream_column", reps, 1, STREAM_BATCH, || {
