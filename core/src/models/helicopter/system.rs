@@ -216,7 +216,9 @@ impl Helicopter {
         &self.model
     }
 
-    /// The multibody workspace as left by the last evaluation (sensors, reactions).
+    /// The multibody workspace as left by the last evaluation: after a sensor read (a sample,
+    /// the channels) everything, reactions included; after an integrator's stage in vacuum only
+    /// the joint-local passes (its world transforms are an earlier state's).
     pub fn data(&self) -> &Data {
         &self.data
     }
