@@ -114,8 +114,8 @@ pub fn linearize<S: Linearizable + ?Sized>(
         sys.retract(x0, &s.dx, &mut s.xp);
         s.dx[j] = -h;
         sys.retract(x0, &s.dx, &mut s.xm);
-        sys.tangent_derivative(t, &s.xp, &mut s.fp)?;
-        sys.tangent_derivative(t, &s.xm, &mut s.fm)?;
+        sys.tangent_derivative_reusing(t, &s.xp, &mut s.fp)?;
+        sys.tangent_derivative_reusing(t, &s.xm, &mut s.fm)?;
         sys.outputs(t, &s.xp, &mut s.yp)?;
         sys.outputs(t, &s.xm, &mut s.ym)?;
         let col_name = || sys.tangent_name(j);
@@ -136,11 +136,11 @@ pub fn linearize<S: Linearizable + ?Sized>(
             s.u.copy_from_slice(&u0);
             s.u[i] = u0[i] + h;
             sys.set_inputs(&s.u)?;
-            sys.tangent_derivative(t, x0, &mut s.fp)?;
+            sys.tangent_derivative_reusing(t, x0, &mut s.fp)?;
             sys.outputs(t, x0, &mut s.yp)?;
             s.u[i] = u0[i] - h;
             sys.set_inputs(&s.u)?;
-            sys.tangent_derivative(t, x0, &mut s.fm)?;
+            sys.tangent_derivative_reusing(t, x0, &mut s.fm)?;
             sys.outputs(t, x0, &mut s.ym)?;
             let col_name = || sys.input_name(i);
             fill_column(

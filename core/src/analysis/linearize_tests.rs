@@ -182,9 +182,9 @@ fn chain_mode_labels_follow_energy() {
     assert!((spinning[0].per_rev.unwrap() - lo / 2.0).abs() < 1e-9);
 }
 
-/// The state Jacobian reuses a held configuration's multibody work for its velocity and
-/// controller columns ([`System::tangent_derivative_reusing`]); it is the central difference of
-/// fresh evaluations to the rounding of the two derivatives over the step: per column
+/// The state Jacobian (and `linearize`'s A and B) reuses a held configuration's multibody work
+/// for its velocity, controller and input columns ([`System::tangent_derivative_reusing`]); it
+/// is the central difference of fresh evaluations to the rounding of the two derivatives over the step: per column
 /// |ΔA| ≤ 64 ε max‖f(x ± h e_j)‖∞ / h. The fully articulated seed helicopter in vacuum and the
 /// five-blade rotor of paper 001 in air (blade-element loads from the body velocities).
 #[test]
@@ -220,6 +220,7 @@ fn the_state_jacobian_with_reuse_is_the_fresh_central_difference() {
             &mut a,
         )
         .unwrap();
+        let lm = linearize(&mut h, 0.0, &x0, &LinearizeOptions::default()).unwrap();
         let (mut xp, mut xm) = (x0.clone(), x0.clone());
         let (mut fp, mut fm) = (vec![0.0; n], vec![0.0; n]);
         let mut reused = 0;
@@ -244,10 +245,41 @@ fn the_state_jacobian_with_reuse_is_the_fresh_central_difference() {
                     s.name,
                     a[(r, j)]
                 );
+                assert!(
+                    (lm.a[(r, j)] - fresh).abs() <= tol,
+                    "{}: linearize's A",
+                    s.name
+                );
                 differs |= d > 0.0;
             }
             reused += usize::from(differs);
         }
+        // B of `linearize` (the inputs moved at x₀) the same way.
+        let m = Linearizable::input_len(&h);
+        let mut u0 = vec![0.0f64; m];
+        Linearizable::inputs(&h, &mut u0);
+        for i in 0..m {
+            let step = rel * u0[i].abs().max(1.0);
+            let mut u = u0.clone();
+            u[i] = u0[i] + step;
+            Linearizable::set_inputs(&mut h, &u).unwrap();
+            h.tangent_derivative(0.0, &x0, &mut fp).unwrap();
+            u[i] = u0[i] - step;
+            Linearizable::set_inputs(&mut h, &u).unwrap();
+            h.tangent_derivative(0.0, &x0, &mut fm).unwrap();
+            let f_max = fp.iter().chain(&fm).fold(0.0f64, |m, v| m.max(v.abs()));
+            let tol = 64.0 * f64::EPSILON * f_max / step;
+            for r in 0..n {
+                let fresh = (fp[r] - fm[r]) / (2.0 * step);
+                assert!(
+                    (lm.b[(r, i)] - fresh).abs() <= tol,
+                    "{}: B[{r}, {i}] {} against {fresh} fresh",
+                    s.name,
+                    lm.b[(r, i)]
+                );
+            }
+        }
+        Linearizable::set_inputs(&mut h, &u0).unwrap();
         // The reuse took place (a column from reused work differs in its last bits somewhere).
         assert!(
             reused > 0,
