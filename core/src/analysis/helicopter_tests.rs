@@ -783,3 +783,49 @@ fn rotors_share_a_period_after_the_denominator_of_their_speed_ratio() {
         .unwrap_err();
     assert!(err.to_string().contains("3.141593"), "{err}");
 }
+
+/// The two frames of a fan diagram share their equilibria (each found once): their points are
+/// those of each frame's sweep run alone, bit for bit, whichever sweep reaches a speed first
+/// (run to the end one after the other, or a value at a time in turn as the page does).
+#[test]
+fn a_fan_diagrams_frames_share_their_operating_points_bit_for_bit() {
+    let s = hammond(&[]);
+    let spec = SweepSpec {
+        param: OMEGA_KEY.into(),
+        from: 10.0,
+        to: 30.0,
+        steps: 5,
+        spacing: Spacing::Linear,
+    };
+    let mut alone = s.clone();
+    alone.set("rotor.speed.mode", "constant").unwrap();
+    let at = OperatingPoint::Equilibrium;
+    let rotating_alone = scenario_locus(&alone, spec.clone(), at, Frame::RotatingFromMultiBlade)
+        .unwrap()
+        .run()
+        .unwrap();
+    let fixed_alone = scenario_locus(&alone, spec.clone(), at, Frame::MultiBlade)
+        .unwrap()
+        .run()
+        .unwrap();
+    // One after the other.
+    let (mut rotating, fixed) = campbell_sweeps(&s, spec.clone(), at).unwrap();
+    let mut fixed = fixed.expect("hammond-gr has four blades");
+    rotating.finish().unwrap();
+    fixed.finish().unwrap();
+    assert_eq!(rotating.points(), &rotating_alone[..]);
+    assert_eq!(fixed.points(), &fixed_alone[..]);
+    // In turn, a value at a time.
+    let (mut rotating, fixed) = campbell_sweeps(&s, spec, at).unwrap();
+    let mut fixed = fixed.unwrap();
+    while !(rotating.is_done() && fixed.is_done()) {
+        if !fixed.is_done() {
+            fixed.step().unwrap();
+        }
+        if !rotating.is_done() {
+            rotating.step().unwrap();
+        }
+    }
+    assert_eq!(rotating.points(), &rotating_alone[..]);
+    assert_eq!(fixed.points(), &fixed_alone[..]);
+}

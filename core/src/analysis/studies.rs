@@ -22,7 +22,9 @@ use crate::models::{AnyModel, Model, Simulation};
 use crate::scenario::{Mount, Scenario};
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
 use std::f64::consts::TAU;
+use std::sync::{Arc, Mutex};
 
 /// The scenario key of the main rotor speed, rad/s.
 pub const OMEGA_KEY: &str = "rotor.speed.omega_set";
@@ -281,13 +283,80 @@ pub fn scenario_locus(
     LocusSweep<impl Fn(f64) -> Result<LocusModel, AnalysisError> + Send + Sync + use<>>,
     AnalysisError,
 > {
+    scenario_locus_sharing(s, spec, at, frame, None)
+}
+
+/// Operating points one sweep found, for another sweep over the same scenario and values (the
+/// two frames of a fan diagram): by the value's bits, taken out by the first sweep to ask for a
+/// value the other computed. An operating point is a function of the value alone, so a shared
+/// one is the one the sweep would have found, bit for bit.
+#[derive(Default)]
+struct SharedOperatingPoints(Mutex<HashMap<u64, FoundPoint>>);
+
+/// What [`Operating`] holds besides its model: time, state and equilibrium residual.
+struct FoundPoint {
+    time: f64,
+    state: Vec<f64>,
+    residual: Option<f64>,
+}
+
+impl SharedOperatingPoints {
+    /// The operating point of `sc` at sweep value `value`: the other sweep's if it found it
+    /// first (rebuilt around its time and state), else found here and left for the other sweep.
+    fn get(
+        &self,
+        sc: &Scenario,
+        value: f64,
+        at: OperatingPoint,
+    ) -> Result<Operating, AnalysisError> {
+        let found = self
+            .0
+            .lock()
+            .expect("no sweep panics holding the lock")
+            .remove(&value.to_bits());
+        if let Some(p) = found {
+            return Ok(Operating {
+                model: AnyModel::new(sc).map_err(scenario_err)?,
+                time: p.time,
+                state: p.state,
+                residual: p.residual,
+            });
+        }
+        let op = operating_point(sc, at)?;
+        let p = FoundPoint {
+            time: op.time,
+            state: op.state.clone(),
+            residual: op.residual,
+        };
+        self.0
+            .lock()
+            .expect("no sweep panics holding the lock")
+            .insert(value.to_bits(), p);
+        Ok(op)
+    }
+}
+
+/// [`scenario_locus`], its operating points shared with another sweep through `shared`.
+fn scenario_locus_sharing(
+    s: &Scenario,
+    spec: SweepSpec,
+    at: OperatingPoint,
+    frame: Frame,
+    shared: Option<Arc<SharedOperatingPoints>>,
+) -> Result<
+    LocusSweep<impl Fn(f64) -> Result<LocusModel, AnalysisError> + Send + Sync + use<>>,
+    AnalysisError,
+> {
     s.get(&spec.param).map_err(scenario_err)?;
     let base = s.clone();
     let key = spec.param.clone();
     LocusSweep::new(spec, move |value: f64| {
         let mut sc = base.clone();
         sc.set(&key, &format!("{value:e}")).map_err(scenario_err)?;
-        let mut op = operating_point(&sc, at)?;
+        let mut op = match &shared {
+            Some(points) => points.get(&sc, value, at)?,
+            None => operating_point(&sc, at)?,
+        };
         let fr = resolve_frame(&sc, &op.model, frame);
         let (a, dofs, omega) = state_matrix(&mut op.model, op.time, &op.state, fr)?;
         Ok(LocusModel {
@@ -345,17 +414,26 @@ pub fn campbell_sweeps(
 ) -> Result<(LocusSweepBox, Option<LocusSweepBox>), AnalysisError> {
     let sc = constant_speed(s, "a fan (Campbell) diagram")?;
     let nb = sc.helicopter().map_or(0, |h| h.rotor.blade_count);
-    let rotating: LocusSweepBox = Box::new(scenario_locus(
+    if nb < 3 {
+        let rotating = scenario_locus(&sc, spec, at, Frame::RotatingFromMultiBlade)?;
+        return Ok((Box::new(rotating), None));
+    }
+    // Both frames at the same operating points: each found once, by whichever sweep comes first.
+    let shared = Arc::new(SharedOperatingPoints::default());
+    let rotating: LocusSweepBox = Box::new(scenario_locus_sharing(
         &sc,
         spec.clone(),
         at,
         Frame::RotatingFromMultiBlade,
+        Some(Arc::clone(&shared)),
     )?);
-    let fixed: Option<LocusSweepBox> = if nb >= 3 {
-        Some(Box::new(scenario_locus(&sc, spec, at, Frame::MultiBlade)?))
-    } else {
-        None
-    };
+    let fixed: Option<LocusSweepBox> = Some(Box::new(scenario_locus_sharing(
+        &sc,
+        spec,
+        at,
+        Frame::MultiBlade,
+        Some(shared),
+    )?));
     Ok((rotating, fixed))
 }
 
