@@ -53,9 +53,9 @@ pub(crate) fn check_finite(name: &'static str, m: &DMatrix<f64>) -> Result<(), A
 /// Eigenvalues only (no eigenvectors) of a real square matrix, complex pairs adjacent (positive
 /// imaginary part first).
 pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, AnalysisError> {
-    let b = checked(a)?;
-    let n = b.nrows();
-    let mut values = b
+    check_square_finite(a)?;
+    let n = a.nrows();
+    let mut values = faer::MatRef::from_column_major_slice(a.as_slice(), n, n)
         .eigenvalues()
         .map_err(|_| AnalysisError::EigenNotConverged { dim: n })?;
     check_values(&values)?;
@@ -154,13 +154,6 @@ fn check_square_finite(a: &DMatrix<f64>) -> Result<(), AnalysisError> {
         });
     }
     check_finite("A", a)
-}
-
-/// Checks that `a` is square and finite and returns it as a faer matrix.
-fn checked(a: &DMatrix<f64>) -> Result<faer::Mat<f64>, AnalysisError> {
-    check_square_finite(a)?;
-    let n = a.nrows();
-    Ok(faer::Mat::from_fn(n, n, |r, c| a[(r, c)]))
 }
 
 fn check_values(values: &[C64]) -> Result<(), AnalysisError> {

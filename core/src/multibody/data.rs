@@ -49,9 +49,8 @@ pub struct Data {
     /// `joint_cs[i]`: (cos, ±sin) of a revolute joint about ±e_k, from the kinematics.
     pub(crate) joint_cs: Vec<(f64, f64)>,
     /// The configuration q (nq) whose position passes (`x_up` where the dynamics use it,
-    /// `joint_cs`) and
-    /// articulated inertias (`ia` as pass 2 leaves it, `u_vec`, `d_inv`, `chol`) this workspace
-    /// holds, when `configured` is set.
+    /// `joint_cs`) and articulated inertias (`ia` as pass 2 leaves it, `u_vec`, `d_inv`, `chol`)
+    /// this workspace holds, when `configured` is set.
     pub(crate) configured_q: Vec<f64>,
     /// Whether the last forward dynamics succeeded at `configured_q` with nothing since that
     /// overwrote its position passes (a later `forward_kinematics` clears it).

@@ -277,7 +277,7 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) 
     kinematics::<true>(model, data, q, v);
 }
 
-/// The kinematics, with the world transforms (`WORLD`) or only what the dynamics use: a
+/// The kinematics, with the world transforms (`WORLD_TOO`) or only what the dynamics use: a
 /// hinge's (cos, ±sin), the other joints' body-to-parent transforms, body velocities and
 /// velocity-product accelerations.
 #[inline(always)]
@@ -332,9 +332,9 @@ pub fn forward_dynamics_local(
 }
 
 /// [`forward_kinematics`] where `data` holds the configuration `q` already
-/// ([`Data::holds_configuration`], with its world transforms): only the velocity stage runs again (body velocities v and
-/// velocity-product accelerations c from the kept transforms), with the same values as the full
-/// stage; otherwise the full [`forward_kinematics`]. A following
+/// ([`Data::holds_configuration`], with its world transforms): only the velocity stage runs
+/// again (body velocities v and velocity-product accelerations c from the kept transforms),
+/// with the same values as the full stage; otherwise the full [`forward_kinematics`]. A following
 /// [`forward_dynamics_from_kinematics`] then runs only the velocity passes of the dynamics.
 pub fn kinematics_at_held_configuration(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) {
     if data.holds_configuration(q) && data.world_valid {

@@ -467,16 +467,17 @@ impl Helicopter {
     }
 
     /// The right-hand side: `dx` gets the state derivative (tangent = false: dq/dt with the
-    /// quaternion rate; tangent = true: the tangent derivative [v; q̈; ċ]).
+    /// quaternion rate; tangent = true: the tangent derivative [v; q̈; ċ]), for `purpose`.
     pub(crate) fn evaluate(
         &mut self,
         t: f64,
         x: &[f64],
         dx: &mut [f64],
         tangent: bool,
+        purpose: Evaluation,
     ) -> Result<(), SystemError> {
         self.check_hinge_range(&x[..self.model.nq()])?;
-        self.evaluate_unguarded(t, x, dx, tangent, Evaluation::Stage)
+        self.evaluate_unguarded(t, x, dx, tangent, purpose)
     }
 
     /// [`Helicopter::evaluate`] without the lag guard: the sensors of a state the integrator
@@ -733,7 +734,7 @@ impl System for Helicopter {
     }
 
     fn derivative(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<(), SystemError> {
-        self.evaluate(t, x, dxdt, false)
+        self.evaluate(t, x, dxdt, false, Evaluation::Stage)
     }
 
     fn admissible(&mut self, x: &[f64]) -> Result<(), SystemError> {
@@ -773,7 +774,7 @@ impl System for Helicopter {
         x: &[f64],
         out: &mut [f64],
     ) -> Result<(), SystemError> {
-        self.evaluate(t, x, out, true)
+        self.evaluate(t, x, out, true, Evaluation::Stage)
     }
 
     fn tangent_derivative_reusing(
@@ -782,8 +783,7 @@ impl System for Helicopter {
         x: &[f64],
         out: &mut [f64],
     ) -> Result<(), SystemError> {
-        self.check_hinge_range(&x[..self.model.nq()])?;
-        self.evaluate_unguarded(t, x, out, true, Evaluation::Column)
+        self.evaluate(t, x, out, true, Evaluation::Column)
     }
 
     fn state_name(&self, i: usize) -> String {

@@ -32,6 +32,52 @@ pub fn lumpy(m: f64, com: Vector3<f64>) -> RigidInertia {
     )
 }
 
+/// A floating base with a slider (prismatic, oblique axis), a fixed bracket on it and a hinge
+/// about a body axis ("arm") on the bracket, under an oblique gravity: the builder and the
+/// arm, for the caller to hang more bodies on.
+pub fn floating_chain_to_arm() -> (ModelBuilder, BodyId) {
+    let mut b = ModelBuilder::new(Vector3::new(0.3, -0.2, -G));
+    let base = b
+        .add_body(spec(
+            "base",
+            WORLD,
+            JointType::Free,
+            Transform::translation(Vector3::new(0.0, 0.0, 2.0)),
+            lumpy(5.0, Vector3::new(0.1, 0.0, 0.0)),
+        ))
+        .unwrap();
+    let slider = b
+        .add_body(spec(
+            "slider",
+            base,
+            JointType::Prismatic {
+                axis: Vector3::new(1.0, 1.0, 0.0),
+            },
+            Transform::rotation_about(Vector3::x(), 0.3),
+            lumpy(1.0, Vector3::new(0.0, 0.2, 0.0)),
+        ))
+        .unwrap();
+    let bracket = b
+        .add_body(spec(
+            "bracket",
+            slider,
+            JointType::Fixed,
+            Transform::translation(Vector3::new(0.0, 0.0, 0.5)),
+            lumpy(0.5, Vector3::new(0.1, 0.1, 0.1)),
+        ))
+        .unwrap();
+    let arm = b
+        .add_body(spec(
+            "arm",
+            bracket,
+            JointType::Revolute { axis: Vector3::z() },
+            Transform::translation(Vector3::new(0.2, 0.0, 0.0)),
+            lumpy(0.8, Vector3::new(0.4, 0.0, 0.0)),
+        ))
+        .unwrap();
+    (b, arm)
+}
+
 /// The 24-DOF helicopter-like tree of the bench: free fuselage, hub, 4 × (flap, lag, feather),
 /// tail hub, 2 × (flap, feather).
 pub fn helicopter_tree() -> Model {

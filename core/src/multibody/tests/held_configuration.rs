@@ -11,45 +11,7 @@ use nalgebra::Vector3;
 /// A floating chain with a prismatic joint, a fixed bracket, a hinge about a body axis, a hinge
 /// about an oblique axis (the general revolute path) and a free leaf, with a damper.
 fn mixed_chain() -> Model {
-    let mut b = ModelBuilder::new(Vector3::new(0.3, -0.2, -G));
-    let base = b
-        .add_body(spec(
-            "base",
-            WORLD,
-            JointType::Free,
-            Transform::translation(Vector3::new(0.0, 0.0, 2.0)),
-            lumpy(5.0, Vector3::new(0.1, 0.0, 0.0)),
-        ))
-        .unwrap();
-    let slider = b
-        .add_body(spec(
-            "slider",
-            base,
-            JointType::Prismatic {
-                axis: Vector3::new(1.0, 1.0, 0.0),
-            },
-            Transform::rotation_about(Vector3::x(), 0.3),
-            lumpy(1.0, Vector3::new(0.0, 0.2, 0.0)),
-        ))
-        .unwrap();
-    let bracket = b
-        .add_body(spec(
-            "bracket",
-            slider,
-            JointType::Fixed,
-            Transform::translation(Vector3::new(0.0, 0.0, 0.5)),
-            lumpy(0.5, Vector3::new(0.1, 0.1, 0.1)),
-        ))
-        .unwrap();
-    let arm = b
-        .add_body(spec(
-            "arm",
-            bracket,
-            JointType::Revolute { axis: Vector3::z() },
-            Transform::translation(Vector3::new(0.2, 0.0, 0.0)),
-            lumpy(0.8, Vector3::new(0.4, 0.0, 0.0)),
-        ))
-        .unwrap();
+    let (mut b, arm) = floating_chain_to_arm();
     let oblique = b
         .add_body(spec(
             "oblique",
