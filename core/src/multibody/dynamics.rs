@@ -88,6 +88,136 @@ fn check_finite(
     }
 }
 
+/// Runs `stage` compiled for x86-64-v3 (AVX2, FMA, BMI) where the CPU has it, else as built
+/// (wasm, other CPUs, x86-64 before 2013). Both are the same arithmetic operation for operation:
+/// Rust never contracts a product and a sum into a fused multiply-add on its own, and no
+/// reduction is reordered, so the results agree bit for bit; the wider registers let LLVM do
+/// more of the 3×3 block products at once. The stages' passes are `#[inline(always)]` so that
+/// they are compiled inside the dispatched function, with its features. pulp (faer's SIMD
+/// layer) detects the CPU once and keeps the answer.
+#[inline(always)]
+fn on_best_cpu<S: pulp::NullaryFnOnce>(stage: S) -> S::Output {
+    #[cfg(target_arch = "x86_64")]
+    if let Some(v3) = pulp::x86::V3::try_new() {
+        return v3.vectorize(stage);
+    }
+    stage.call()
+}
+
+/// [`kinematics`] as a stage for [`on_best_cpu`].
+struct Kinematics<'a, const WORLD_TOO: bool> {
+    model: &'a Model,
+    data: &'a mut Data,
+    q: &'a [f64],
+    v: &'a [f64],
+}
+
+impl<const WORLD_TOO: bool> pulp::NullaryFnOnce for Kinematics<'_, WORLD_TOO> {
+    type Output = ();
+    #[inline(always)]
+    fn call(self) {
+        kinematics_passes::<WORLD_TOO>(self.model, self.data, self.q, self.v)
+    }
+}
+
+/// [`velocity_kinematics`] as a stage for [`on_best_cpu`].
+struct VelocityKinematics<'a> {
+    model: &'a Model,
+    data: &'a mut Data,
+    v: &'a [f64],
+}
+
+impl pulp::NullaryFnOnce for VelocityKinematics<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn call(self) {
+        velocity_kinematics_passes(self.model, self.data, self.v)
+    }
+}
+
+/// [`articulated_body`] (or with `velocities_only`, [`articulated_bias`]) as a stage for
+/// [`on_best_cpu`].
+struct ArticulatedBody<'a> {
+    model: &'a Model,
+    data: &'a mut Data,
+    q: &'a [f64],
+    v: &'a [f64],
+    tau: &'a [f64],
+    velocities_only: bool,
+}
+
+impl pulp::NullaryFnOnce for ArticulatedBody<'_> {
+    type Output = Result<(), DynamicsError>;
+    #[inline(always)]
+    fn call(self) -> Self::Output {
+        let Self {
+            model,
+            data,
+            q,
+            v,
+            tau,
+            velocities_only,
+        } = self;
+        if velocities_only {
+            articulated_bias_passes(model, data, q, v, tau)
+        } else {
+            articulated_body_passes(model, data, q, v, tau)
+        }
+    }
+}
+
+/// [`forward_dynamics`] compiled as built, never dispatched by [`on_best_cpu`]: for the test that
+/// the dispatched code computes the same bits.
+#[cfg(test)]
+pub(crate) fn forward_dynamics_as_built(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+    v: &[f64],
+    tau: &[f64],
+) -> Result<(), DynamicsError> {
+    use pulp::NullaryFnOnce;
+    check_inputs(model, data, q, v, tau)?;
+    Kinematics::<true> { model, data, q, v }.call();
+    ArticulatedBody {
+        model,
+        data,
+        q,
+        v,
+        tau,
+        velocities_only: false,
+    }
+    .call()
+}
+
+/// The velocity passes of [`forward_dynamics_at_held_configuration`] (at the configuration
+/// `data` holds) compiled as built, never dispatched: for the same test.
+#[cfg(test)]
+pub(crate) fn velocity_passes_as_built(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+    v: &[f64],
+    tau: &[f64],
+) -> Result<(), DynamicsError> {
+    use pulp::NullaryFnOnce;
+    check_inputs(model, data, q, v, tau)?;
+    assert!(
+        data.holds_configuration(q),
+        "the velocity passes need a held q"
+    );
+    VelocityKinematics { model, data, v }.call();
+    ArticulatedBody {
+        model,
+        data,
+        q,
+        v,
+        tau,
+        velocities_only: true,
+    }
+    .call()
+}
+
 /// Joint transform X_J(q) and joint velocity v_J = S q̇ of body `id`, successor coordinates.
 #[inline]
 fn joint_motion(kind: Kind, q: &[f64], v: &[f64], qi: usize, vi: usize) -> (Transform, MotionVec) {
@@ -280,8 +410,13 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) 
 /// The kinematics, with the world transforms (`WORLD_TOO`) or only what the dynamics use: a
 /// hinge's (cos, ±sin), the other joints' body-to-parent transforms, body velocities and
 /// velocity-product accelerations.
-#[inline(always)]
 fn kinematics<const WORLD_TOO: bool>(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) {
+    on_best_cpu(Kinematics::<WORLD_TOO> { model, data, q, v })
+}
+
+/// [`kinematics`] compiled where it is inlined (see [`on_best_cpu`]).
+#[inline(always)]
+fn kinematics_passes<const WORLD_TOO: bool>(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) {
     data.configured = false;
     data.world_valid = WORLD_TOO;
     for &i in &model.by_depth {
@@ -346,6 +481,12 @@ pub fn kinematics_at_held_configuration(model: &Model, data: &mut Data, q: &[f64
 
 /// The velocity stage alone, from the transforms `data` holds.
 fn velocity_kinematics(model: &Model, data: &mut Data, v: &[f64]) {
+    on_best_cpu(VelocityKinematics { model, data, v })
+}
+
+/// [`velocity_kinematics`] compiled where it is inlined (see [`on_best_cpu`]).
+#[inline(always)]
+fn velocity_kinematics_passes(model: &Model, data: &mut Data, v: &[f64]) {
     for &i in &model.by_depth {
         if let (Kind::Revolute(_), Some((k, sign))) = (model.kinds[i], model.axis_index[i]) {
             match k {
@@ -468,6 +609,7 @@ pub(crate) fn passive_force(p: &super::JointParams, q: f64, qd: f64) -> f64 {
 
 /// Force stage, joint part: spring, preload, damper and stop forces of every 1-DOF joint into
 /// `data.tau_passive` (zero for free joints).
+#[inline]
 pub fn passive_forces(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) {
     for i in 1..model.n_bodies() {
         let (qi, vi) = (model.q_start[i], model.v_start[i]);
@@ -623,6 +765,25 @@ fn articulated_body(
     v: &[f64],
     tau: &[f64],
 ) -> Result<(), DynamicsError> {
+    on_best_cpu(ArticulatedBody {
+        model,
+        data,
+        q,
+        v,
+        tau,
+        velocities_only: false,
+    })
+}
+
+/// [`articulated_body`] compiled where it is inlined (see [`on_best_cpu`]).
+#[inline(always)]
+fn articulated_body_passes(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+    v: &[f64],
+    tau: &[f64],
+) -> Result<(), DynamicsError> {
     // Pass 1: rigid inertias, and the joint and bias forces.
     joint_and_bias_forces::<true>(model, data, q, v, tau);
 
@@ -736,11 +897,12 @@ fn joint_and_bias_forces<const INERTIAS: bool>(
     for k in 0..model.nv() {
         data.tau_total[k] = tau[k] + data.tau_passive[k];
     }
+    if INERTIAS {
+        // One copy of the whole table (a body at a time, each 216-byte copy was a call).
+        data.ia.copy_from_slice(&model.inertias6);
+    }
     for i in 1..model.n_bodies() {
         let vi = data.v[i];
-        if INERTIAS {
-            data.ia[i] = model.inertias6[i];
-        }
         data.pa[i] = if model.massless[i] {
             // A massless link (a hinge between hinges): v ×* I v is zero.
             -data.f_ext[i]
@@ -754,6 +916,25 @@ fn joint_and_bias_forces<const INERTIAS: bool>(
 /// `data` holds: passive and bias forces, the bias forces' pass from the leaves with the kept
 /// articulated inertias, and the accelerations.
 fn articulated_bias(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+    v: &[f64],
+    tau: &[f64],
+) -> Result<(), DynamicsError> {
+    on_best_cpu(ArticulatedBody {
+        model,
+        data,
+        q,
+        v,
+        tau,
+        velocities_only: true,
+    })
+}
+
+/// [`articulated_bias`] compiled where it is inlined (see [`on_best_cpu`]).
+#[inline(always)]
+fn articulated_bias_passes(
     model: &Model,
     data: &mut Data,
     q: &[f64],
@@ -832,6 +1013,7 @@ fn revolute_bias<const K: usize>(model: &Model, data: &mut Data, i: usize, sign:
 
 /// Pass 3 of the articulated-body algorithm (root to leaves): the accelerations from U, D, u
 /// (and the free joints' factors), with gravity as the base acceleration −g.
+#[inline(always)]
 fn accelerations(model: &Model, data: &mut Data) -> Result<(), DynamicsError> {
     data.gravity = model.gravity;
     data.a[WORLD] = MotionVec {

@@ -10,7 +10,7 @@ use nalgebra::Vector3;
 
 /// A floating chain with a prismatic joint, a fixed bracket, a hinge about a body axis, a hinge
 /// about an oblique axis (the general revolute path) and a free leaf, with a damper.
-fn mixed_chain() -> Model {
+pub(super) fn mixed_chain() -> Model {
     let (mut b, arm) = floating_chain_to_arm();
     let oblique = b
         .add_body(spec(

@@ -1,6 +1,7 @@
 //! Tests of the multibody engine against closed-form results and independent algorithms.
 
 mod common;
+mod cpu_dispatch;
 mod cross_check;
 mod held_configuration;
 mod pendulum;
