@@ -219,7 +219,7 @@ pub(crate) fn velocity_passes_as_built(
 }
 
 /// Joint transform X_J(q) and joint velocity v_J = S q̇ of body `id`, successor coordinates.
-#[inline]
+#[inline(always)]
 fn joint_motion(kind: Kind, q: &[f64], v: &[f64], qi: usize, vi: usize) -> (Transform, MotionVec) {
     let x = match kind {
         Kind::Revolute(u) => Transform::rotation_about_unit(&u, q[qi]),
@@ -234,7 +234,7 @@ fn joint_motion(kind: Kind, q: &[f64], v: &[f64], qi: usize, vi: usize) -> (Tran
 }
 
 /// Joint velocity v_J = S q̇ of body `id` ([`joint_motion`]'s second part).
-#[inline]
+#[inline(always)]
 fn joint_velocity(kind: Kind, v: &[f64], vi: usize) -> MotionVec {
     match kind {
         Kind::Revolute(u) => MotionVec {
@@ -609,7 +609,7 @@ pub(crate) fn passive_force(p: &super::JointParams, q: f64, qd: f64) -> f64 {
 
 /// Force stage, joint part: spring, preload, damper and stop forces of every 1-DOF joint into
 /// `data.tau_passive` (zero for free joints).
-#[inline]
+#[inline(always)]
 pub fn passive_forces(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) {
     for i in 1..model.n_bodies() {
         let (qi, vi) = (model.q_start[i], model.v_start[i]);
@@ -628,6 +628,7 @@ pub fn passive_forces(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) {
 /// Lower Cholesky factor of a 6×6 articulated inertia, with the reciprocals of the pivots stored
 /// on its diagonal; on a pivot ≤ SINGULAR_PIVOT relative to its diagonal entry (or non-finite),
 /// returns that relative pivot.
+#[inline(always)]
 fn cholesky6(a: &Matrix6<f64>) -> Result<Matrix6<f64>, f64> {
     let mut l = Matrix6::zeros();
     for j in 0..6 {
@@ -653,6 +654,7 @@ fn cholesky6(a: &Matrix6<f64>) -> Result<Matrix6<f64>, f64> {
 }
 
 /// Solves L Lᵀ x = b with L from [`cholesky6`] (reciprocal pivots on the diagonal).
+#[inline(always)]
 fn cholesky6_solve(l: &Matrix6<f64>, b: &Vector6<f64>) -> Vector6<f64> {
     let mut y = *b;
     for i in 0..6 {
