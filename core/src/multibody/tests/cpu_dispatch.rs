@@ -6,26 +6,9 @@
 
 use super::common::*;
 use super::cross_check::hinge_cases_tree;
-use super::held_configuration::mixed_chain;
+use super::held_configuration::{mixed_chain, set_loads};
 use crate::multibody::dynamics::{forward_dynamics_as_built, velocity_passes_as_built};
 use crate::multibody::*;
-use crate::spatial::ForceVec;
-use nalgebra::Vector3;
-
-/// Every body's wrench set from the velocities, as the aerodynamics does.
-fn loads(model: &Model, data: &mut Data, v: &[f64]) {
-    data.clear_external();
-    for i in 1..model.n_bodies() {
-        let s = v[i % v.len()];
-        data.add_body_wrench(
-            i,
-            ForceVec::new(
-                Vector3::new(0.2 * s, 0.4, -0.1 * s * s),
-                Vector3::new(s, -0.3 * s, 2.0),
-            ),
-        );
-    }
-}
 
 fn assert_same_state(model: &Model, dispatched: &Data, built: &Data, what: &str) {
     assert_eq!(dispatched.qdd, built.qdd, "{what}: q̈");
@@ -43,8 +26,8 @@ fn check_tree(model: &Model) {
         let (q, v) = sample_state(model, seed);
         let tau: Vec<f64> = (0..model.nv()).map(|i| (i as f64 * 1.3).cos()).collect();
         let (mut dispatched, mut built) = (model.make_data(), model.make_data());
-        loads(model, &mut dispatched, &v);
-        loads(model, &mut built, &v);
+        set_loads(model, &mut dispatched, &v);
+        set_loads(model, &mut built, &v);
         forward_dynamics(model, &mut dispatched, &q, &v, &tau).unwrap();
         forward_dynamics_as_built(model, &mut built, &q, &v, &tau).unwrap();
         assert_same_state(model, &dispatched, &built, "forward dynamics");
@@ -60,8 +43,8 @@ fn check_tree(model: &Model) {
         // The velocity passes at the held configuration, from other velocities and forces.
         let v1: Vec<f64> = v.iter().map(|x| 0.5 - 1.5 * x).collect();
         let tau1: Vec<f64> = tau.iter().map(|t| 2.0 * t - 0.25).collect();
-        loads(model, &mut dispatched, &v1);
-        loads(model, &mut built, &v1);
+        set_loads(model, &mut dispatched, &v1);
+        set_loads(model, &mut built, &v1);
         forward_dynamics_at_held_configuration(model, &mut dispatched, &q, &v1, &tau1).unwrap();
         velocity_passes_as_built(model, &mut built, &q, &v1, &tau1).unwrap();
         assert_same_state(model, &dispatched, &built, "velocity passes");

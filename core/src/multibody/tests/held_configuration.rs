@@ -43,7 +43,7 @@ pub(super) fn mixed_chain() -> Model {
 
 /// Sets a body-frame wrench on every body that depends on the velocities (as aerodynamic loads
 /// do).
-fn set_loads(model: &Model, data: &mut Data, v: &[f64]) {
+pub(super) fn set_loads(model: &Model, data: &mut Data, v: &[f64]) {
     data.clear_external();
     for i in 1..model.n_bodies() {
         let s = v[i % v.len()];
