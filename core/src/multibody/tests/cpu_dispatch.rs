@@ -56,8 +56,8 @@ fn the_dispatched_passes_compute_the_bits_of_the_passes_as_built() {
     #[cfg(target_arch = "x86_64")]
     eprintln!(
         "x86-64-v3 passes {}",
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-        {
+        // The dispatch's own condition (AVX2, FMA, BMI1/2, LZCNT, F16C, POPCNT, SSE4.2…).
+        if pulp::x86::V3::is_available() {
             "in use: compared against the baseline build"
         } else {
             "not available on this CPU: both sides are the baseline build"
